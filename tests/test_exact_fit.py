@@ -140,3 +140,27 @@ def test_eliminated_parameters_are_expressed_in_the_free_ones() -> None:
     assert list(subs) == [x2, x1] and free == [x0, x3]
     assert all(v.free_symbols <= set(free) for v in subs.values())
     assert sympy.expand(subs[x2] - (2 * x0 + 1)) == 0 and sympy.expand(subs[x1] - subs[x2]) == 0
+
+
+def test_multiple_root_outside_shape_position_is_found() -> None:
+    # <(x - y)^2, y^5 - y - 1>: one real solution, a double root, x = y = the real root of the
+    # quintic. Its lexicographic basis is not in shape position (leading term x^2), and
+    # sympy.solve returns no solution for it, which once read as "no solution" (a false proof).
+    from netsynth.synthesis._exact_fit import _triangular_solutions
+
+    x, y = sympy.symbols("x y")
+    lex = sympy.groebner([(x - y) ** 2, y**5 - y - 1], x, y, order="lex")
+    sols = _triangular_solutions(list(lex.exprs), [x, y])
+    assert len(sols) == 1
+    root = sympy.nsolve(y**5 - y - 1, y, 1.2, prec=40)
+    assert all(abs(sympy.N(v, 30) - root) < 1e-25 for v in sols[0])
+
+
+def test_solutions_that_the_last_variable_does_not_separate() -> None:
+    # x^2 = 1, y^2 = 1: four solutions sharing values of y, and a double root on top of them
+    from netsynth.synthesis._exact_fit import _triangular_solutions
+
+    x, y = sympy.symbols("x y")
+    lex = sympy.groebner([x**2 - 1, (y**2 - 1) ** 2], x, y, order="lex")
+    sols = set(_triangular_solutions(list(lex.exprs), [x, y]))
+    assert sols == {(a, b) for a in (-1, 1) for b in (-1, 1)}

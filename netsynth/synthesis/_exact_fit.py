@@ -39,6 +39,7 @@ point (numerically, then pinned to rationals).
 from __future__ import annotations
 
 import functools
+import itertools
 from collections.abc import Sequence
 from dataclasses import dataclass
 from typing import Literal
@@ -282,43 +283,107 @@ def _one_sign(p: sympy.Poly) -> bool:
 def _triangular_solutions(
     basis: list[sympy.Expr], gens: list[sympy.Symbol]
 ) -> list[tuple[sympy.Expr, ...]]:
-    """The real solutions of a zero-dimensional lexicographic basis (``gens[0] > ... > gens[-1]``).
+    """The real solutions of a zero-dimensional lexicographic basis (``gens[0] > ... > gens[-1]``),
+    every one of them, exactly.
 
     In *shape position* (the usual case: Becker & Weispfenning, *Groebner Bases*, 1993, the shape
     lemma) the basis is ``g_i - q_i(z)`` for each variable but the last ``z``, and ``h(z)``: the
     real roots of ``h`` are isolated exactly (rationals stay rational, quadratic roots are
-    radicals, others ``CRootOf``) and every other value is ``q_i(root)``, exact. Otherwise
-    sympy's ``solve`` is used.
+    radicals, others ``CRootOf``) and every other value is ``q_i(root)``, exact. Otherwise (a
+    multiple root, as the degenerate networks with a hidden mode have, or a last variable that
+    does not separate the solutions) the basis is brought into shape position first
+    (:func:`_shape_position`).
     """
+    n, z = len(gens), gens[-1]
+    shape = _shape_form(basis, gens)
+    if shape is None:
+        basis, gens = _shape_position(basis, gens)
+        shape = _shape_form(basis, gens)
+        assert shape is not None  # _shape_position only returns bases in shape position
+        z = gens[-1]
+    h, tails = shape
+    out = []
+    for root in sympy.Poly(h, z).real_roots():
+        values = {z: root}
+        for g, q in tails.items():
+            values[g] = sympy.expand(q.subs(z, root))
+        out.append(tuple(values[g] if g != z else root for g in gens))
+    return [o[:n] for o in out]
+
+
+def _shape_form(
+    basis: list[sympy.Expr], gens: list[sympy.Symbol]
+) -> tuple[sympy.Expr, dict[sympy.Symbol, sympy.Expr]] | None:
+    """``(h(z), {g: q_g(z)})`` when the lexicographic basis is ``g - q_g(z)``, ``h(z)``."""
     z = gens[-1]
     polys = [sympy.Poly(g, *gens) for g in basis]
     univariate = [p for p in polys if p.free_symbols <= {z}]
-    rest = [p for p in polys if not p.free_symbols <= {z}]
+    if len(univariate) != 1:
+        return None
     shape: dict[sympy.Symbol, sympy.Expr] = {}
-    for p in rest:
+    for p in polys:
+        if p.free_symbols <= {z}:
+            continue
         exps = p.monoms(order="lex")[0]
         lc = p.coeffs(order="lex")[0]
         if sum(exps) != 1:
-            shape = {}
-            break
+            return None
         lead = gens[exps.index(1)]
         tail = sympy.expand((p.as_expr() - lc * lead) / lc)
         if lead in shape or not tail.free_symbols <= {z}:
-            shape = {}
-            break
+            return None
         shape[lead] = -tail
-    if len(univariate) != 1 or len(shape) != len(gens) - 1:
-        plain = sympy.symbols(f"u0:{len(gens)}")  # no assumptions: solve must not filter
-        swap = dict(zip(gens, plain, strict=True))
-        sols = sympy.solve([g.xreplace(swap) for g in basis], list(plain), dict=True)
-        return [tuple(sol[u] for u in plain) for sol in sols if all(u in sol for u in plain)]
-    out = []
-    for root in sympy.Poly(univariate[0].as_expr(), z).real_roots():
-        values = {z: root}
-        for g, q in shape.items():
-            values[g] = sympy.expand(q.subs(z, root))
-        out.append(tuple(values[g] if g != z else root for g in gens))
-    return out
+    if len(shape) != len(gens) - 1:
+        return None
+    return univariate[0].as_expr(), shape
+
+
+def _shape_position(
+    basis: list[sympy.Expr], gens: list[sympy.Symbol]
+) -> tuple[list[sympy.Expr], list[sympy.Symbol]]:
+    """A lexicographic basis in shape position whose real solutions, restricted to ``gens``,
+    are exactly those of ``basis``.
+
+    1. The radical: by Seidenberg's lemma, ``sqrt(I) = I + <sqfree(p_v) for every variable v>``,
+       where ``p_v`` generates ``I`` intersected with ``Q[v]`` (Cox, Little & O'Shea, *Using
+       Algebraic Geometry*, 2nd ed., 2005, ch. 2 section 2). ``p_v`` is the minimal polynomial
+       of ``v`` in the quotient ring, found from the normal forms of ``1, v, v^2, ...``.
+    2. A new last variable ``w = sum c_i v_i``: for a radical zero-dimensional ideal, the
+       lexicographic basis with ``w`` last is in shape position when ``w`` takes distinct values
+       at distinct solutions (the shape lemma: Gianni & Mora, AAECC-5, LNCS 356, 1989; Becker &
+       Weispfenning 1993). ``c = (1, k, k^2, ...)`` for ``k = 2, 3, ...`` are tried: for each of
+       the finitely many pairs of solutions, ``w`` agrees on the pair only at the roots of a
+       non-zero polynomial in ``k``, so all but finitely many ``k`` separate.
+    The solutions of the result are those of ``basis`` with ``w`` appended.
+    """
+    radical = list(basis)
+    for v in gens:
+        p = _eliminant(basis, gens, v)
+        radical.append(sympy.Poly(p, v).sqf_part().as_expr())
+    w = sympy.Dummy("w")
+    for k in range(2, 40):
+        form = sum(sympy.Integer(k) ** i * v for i, v in enumerate(gens))
+        lex = sympy.groebner([*radical, w - form], *gens, w, order="lex")
+        if _shape_form(list(lex.exprs), [*gens, w]) is not None:
+            return list(lex.exprs), [*gens, w]
+    raise RuntimeError("no separating linear form found")  # pragma: no cover - finitely many fail
+
+
+def _eliminant(basis: list[sympy.Expr], gens: list[sympy.Symbol], v: sympy.Symbol) -> sympy.Expr:
+    """The monic generator of ``<basis>`` intersected with ``Q[v]`` (``basis``: a zero-dimensional
+    lexicographic Groebner basis): the first linear dependency among the normal forms of
+    ``1, v, v^2, ...``."""
+    forms: list[sympy.Poly] = []
+    for k in itertools.count():
+        _, rem = sympy.reduced(v**k, basis, *gens, order="lex")
+        forms.append(sympy.Poly(rem, *gens))
+        monos = sorted({m for f in forms for m in f.monoms()})
+        matrix = sympy.Matrix([[dict(f.terms()).get(m, 0) for f in forms] for m in monos])
+        null = matrix.nullspace()
+        if null:
+            c = null[0]
+            return sympy.expand(sum(c[i] * v**i for i in range(len(forms))) / c[len(forms) - 1])
+    raise AssertionError  # pragma: no cover - itertools.count does not end
 
 
 def _saturated(
