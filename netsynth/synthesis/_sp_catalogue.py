@@ -18,6 +18,21 @@ Groebner basis of these equations saturated so that no value is zero is ``{1}`` 
 solution exists, and otherwise gives every solution; the positive real ones are realisations.
 All arithmetic is exact over the rationals.
 
+Shapes with one Wheatstone bridge
+---------------------------------
+A shape may also hold ``("B", (z1, z2, z3, z4, z5))``: a bridge whose arms, in the order of
+:data:`netsynth.synthesis.bridge.ARMS` (``1-a``, ``1-b``, ``a-0``, ``b-0``, ``a-b``, port
+``1-0``), are sub-shapes. :func:`bridge_shapes` lists every six-element network that is not
+series-parallel: a two-terminal network is series-parallel exactly when its graph with the port
+edge added has no ``K4`` minor (Duffin, "Topology of series-parallel networks", J. Math. Anal.
+Appl. 10, 1965). A 2-connected graph of seven edges (six elements and the port) with such a minor
+has at most five nodes (its cycle rank, edges - nodes + 1, is at least ``K4``'s 3), so it is
+``K4`` with one edge doubled or ``K4`` with one edge subdivided. With the port on one of the seven
+edges these are a five-element bridge with a sixth element in series or in parallel at the
+port, or with one arm replaced by two elements in series or in parallel. (A network whose graph
+with the port is not 2-connected is a series connection of such blocks and smaller networks, or
+has elements that carry no current.)
+
 Nothing is computed at import time; shapes and their impedances are built on first use and
 cached.
 """
@@ -33,7 +48,7 @@ from typing import Any, TypeAlias
 import sympy
 
 from ..elements import Capacitor, Inductor, Resistor
-from ..network import Network, parallel, series
+from ..network import Branch, GraphNetwork, Network, parallel, series
 from ..rational import s
 from ..search import ELECTRICAL_KINDS, enumerate_trees
 from ._exact_fit import is_positive, solve_positive
@@ -41,6 +56,7 @@ from ._exact_fit import is_positive, solve_positive
 __all__ = [
     "Shape",
     "shapes",
+    "bridge_shapes",
     "shape_text",
     "leaf_kinds",
     "ShapePolys",
@@ -99,6 +115,37 @@ def shapes(n: int) -> tuple[Shape, ...]:
     return tuple(_from_tree(t, memo) for t in enumerate_trees(n, ELECTRICAL_KINDS, min_elements=n))
 
 
+#: Port-preserving automorphisms of the bridge, as permutations of its arms (1-a, 1-b, a-0,
+#: b-0, a-b): swap a and b; swap the terminals 1 and 0; both.
+_BRIDGE_SYMMETRIES = ((0, 1, 2, 3, 4), (1, 0, 3, 2, 4), (2, 3, 0, 1, 4), (3, 2, 1, 0, 4))
+_KINDS = ("R", "L", "C")
+
+
+def _bridge(arms: Sequence[Shape]) -> Shape:
+    """The canonical bridge node: the least arm order over the bridge's symmetries."""
+    return ("B", min((tuple(arms[p[i]] for i in range(5)) for p in _BRIDGE_SYMMETRIES), key=repr))
+
+
+@functools.cache
+def bridge_shapes() -> tuple[Shape, ...]:
+    """Every six-element R, L, C network that is not series-parallel, one shape per class
+    (module notes): a bridge of single elements with a sixth element in series or in parallel
+    at the port, or with one arm replaced by two elements of different kinds in series or in
+    parallel (two of one kind would be one element). Bridges equal under the bridge's
+    symmetries are one shape. There are 1134."""
+    pairs = [(op, (a, b)) for op in "SP" for a, b in itertools.combinations(_KINDS, 2)]
+    out: set[Shape] = set()
+    for arms in itertools.product(_KINDS, repeat=5):
+        bridge = _bridge(arms)
+        for op in "SP":
+            for k in _KINDS:
+                out.add((op, tuple(sorted((k, bridge), key=_sort_key))))
+        for i in range(5):
+            for pair in pairs:
+                out.add(_bridge([*arms[:i], pair, *arms[i + 1 :]]))
+    return tuple(sorted(out, key=repr))
+
+
 def leaf_kinds(shape: Shape) -> tuple[str, ...]:
     """Element kinds in depth-first order (the order of the values in :func:`build`)."""
     if isinstance(shape, str):
@@ -122,6 +169,12 @@ def shape_text(shape: Shape, names: Sequence[str] | None = None) -> str:
         if isinstance(sh, str):
             return next(it)
         op, children = sh
+        if op == "B":
+            arms = ", ".join(
+                f"{where}: {walk(c, '')}"
+                for where, c in zip(("1a", "1b", "a0", "b0", "ab"), children, strict=True)
+            )
+            return f"bridge({arms})"
         text = (" + " if op == "S" else " | ").join(walk(c, op) for c in children)
         return f"({text})" if inside and inside != op else text
 
@@ -173,6 +226,18 @@ def shape_polys(shape: Shape) -> ShapePolys:
                 return sympy.Poly(x * s, s), sympy.Poly(1, s)
             return sympy.Poly(x, s), sympy.Poly(s, s)
         op, children = sh
+        if op == "B":  # Z1 ... Z5 = p_i/q_i in the bridge formula, cleared of denominators
+            (p1, q1), (p2, q2), (p3, q3), (p4, q4), (p5, q5) = (walk(c) for c in children)
+            s12, s34 = p1 * q2 + p2 * q1, p3 * q4 + p4 * q3
+            num = (
+                p1 * p2 * s34 * q5
+                + p3 * p4 * s12 * q5
+                + p5 * (p1 * q3 + p3 * q1) * (p2 * q4 + p4 * q2)
+            )
+            den = s12 * s34 * q5 + p5 * (
+                p1 * q2 * q3 * q4 + q1 * p2 * q3 * q4 + q1 * q2 * p3 * q4 + q1 * q2 * q3 * p4
+            )
+            return num, den
         P, Q = walk(children[0])
         for child in children[1:]:
             p, q = walk(child)
@@ -334,6 +399,11 @@ def build(shape: Shape, values: Sequence[Any]) -> Network:
             return {"R": Resistor, "L": Inductor, "C": Capacitor}[sh](v)
         op, children = sh
         parts = [walk(c) for c in children]
+        if op == "B":
+            from .bridge import ARMS
+
+            branches = tuple(Branch(part, nodes) for part, nodes in zip(parts, ARMS, strict=True))
+            return GraphNetwork(branches, ("1", "0"))
         return series(*parts) if op == "S" else parallel(*parts)
 
     return walk(shape)

@@ -1,0 +1,297 @@
+"""Private: proving that a numerically found root of a polynomial system is a root.
+
+The systems are those of :mod:`netsynth.synthesis._shape_numeric`: equation ``j`` is
+``f_j(x) = sum_k G[k, j] x^E[k]`` with exact rational ``G``. A point found in floating point
+(Levenberg-Marquardt) is only evidence. :func:`certify` turns it into a proof, or gives up:
+
+1. **Small rationals.** Each value is replaced by the nearest fraction with a denominator of at
+   most 1000 (:meth:`fractions.Fraction.limit_denominator`); if every ``f_j`` is then exactly
+   zero, the root is exact. This catches the degenerate (singular) roots that symmetric
+   networks have, where Newton's method converges slowly and Krawczyk's test cannot succeed.
+2. **Krawczyk's test.** For a square system (as many equations as unknowns, after pinning
+   surplus values to nearby rationals), Newton's method in 50-digit arithmetic (mpmath) refines
+   the point to ``y``; then with ``Y ~ J(y)^-1`` and a small box ``X`` around ``y`` the
+   Krawczyk operator ``K(X) = y - Y f(y) + (I - Y J(X)) (X - y)`` is evaluated in interval
+   arithmetic (``mpmath.iv``, outward rounding). If ``K(X)`` lies inside ``X``, then ``X``
+   holds exactly one root of ``f`` (Krawczyk, Computing 4, 1969; Moore, Kearfott & Cloud,
+   *Introduction to Interval Analysis*, SIAM 2009, section 8.2; Rump, Acta Numerica 19, 2010,
+   Theorem 13.1). The box is small and positive, so the root's values are positive and are
+   known to about 40 digits.
+
+Overdetermined systems (more equations than unknowns: a shape that must lose two poles) are
+certified only by step 1: an interval test can show a root of a square subsystem, never that
+the remaining equations vanish.
+"""
+
+from __future__ import annotations
+
+import itertools
+from collections.abc import Sequence
+from dataclasses import dataclass
+from fractions import Fraction
+from typing import Any
+
+import numpy as np
+
+__all__ = ["Certified", "certify", "polish"]
+
+_DIGITS = 50
+
+
+@dataclass(frozen=True)
+class Certified:
+    """A proved root.
+
+    Attributes
+    ----------
+    values : tuple
+        The parameters: :class:`fractions.Fraction` when exact, else ``mpmath.mpf`` correct to
+        about 40 digits.
+    exact : bool
+        True for step 1 (the values are the root itself).
+    how : str
+        A sentence for the synthesis steps.
+    """
+
+    values: tuple[Any, ...]
+    exact: bool
+    how: str
+
+
+def _exact_zero(E: Any, G: Any, x: list[Fraction]) -> bool:
+    mono = [_prod(x, row) for row in E.tolist()]
+    return all(sum(m * c for m, c in zip(mono, col, strict=True)) == 0 for col in G.T.tolist())
+
+
+def _prod(x: list[Any], row: list[int]) -> Any:
+    out: Any = 1
+    for v, e in zip(x, row, strict=True):
+        if e:
+            out = out * v**e
+    return out
+
+
+def _pin(E: Any, G: Any, pins: dict[int, Fraction]) -> tuple[Any, Any]:
+    """Substitute exact values for some parameters: fewer columns of ``E``, monomials merged."""
+    keep = [i for i in range(E.shape[1]) if i not in pins]
+    rows: dict[tuple[int, ...], Any] = {}
+    for row, coeffs in zip(E.tolist(), G.tolist(), strict=True):
+        factor = _prod([pins[i] for i in pins], [row[i] for i in pins])
+        key = tuple(row[i] for i in keep)
+        scaled = [factor * c for c in coeffs]
+        rows[key] = (
+            [a + b for a, b in zip(rows[key], scaled, strict=True)] if key in rows else scaled
+        )
+    keys = sorted(rows)
+    e2 = np.array(keys, dtype=np.int64).reshape(len(keys), len(keep))
+    g2 = np.array([rows[k] for k in keys], dtype=object).reshape(len(keys), G.shape[1])
+    nonzero = [j for j in range(g2.shape[1]) if any(v != 0 for v in g2[:, j])]
+    return e2, g2[:, nonzero]
+
+
+def _newton_krawczyk(E: Any, G: Any, x0: Any) -> tuple[Any, ...] | None:
+    """Steps 2 of the module notes for a square system; the root's values, or None."""
+    import mpmath
+    from mpmath import iv, mp
+
+    n = E.shape[1]
+    rows = E.tolist()
+    cols = [[(c.numerator, c.denominator) for c in col] for col in G.T.tolist()]
+
+    def f_and_j(x: list[Any], ctx: Any) -> tuple[Any, Any]:
+        mono = [_prod(x, row) for row in rows]
+        f = ctx.matrix(n, 1)
+        jac = ctx.matrix(n, n)
+        for j, col in enumerate(cols):
+            for m, row, (p, q) in zip(mono, rows, col, strict=True):
+                if p == 0:
+                    continue
+                c = ctx.mpf(p) / q
+                f[j] += c * m
+                for i, e in enumerate(row):
+                    if e:
+                        jac[j, i] += c * e * _prod(x, [r - (k == i) for k, r in enumerate(row)])
+        return f, jac
+
+    with mpmath.workdps(_DIGITS):
+        y = mp.matrix([mp.mpf(float(v)) for v in x0])
+        for _ in range(60):
+            f, jac = f_and_j(list(y), mp)
+            try:
+                dx = mp.lu_solve(jac, f)
+            except ZeroDivisionError:
+                return None
+            y = y - dx
+            if any(v <= 0 for v in y):
+                return None
+            if mp.norm(dx, mp.inf) <= mp.mpf(10) ** (10 - _DIGITS) * mp.norm(y, mp.inf):
+                break
+        else:
+            return None
+        _, jac = f_and_j(list(y), mp)
+        try:
+            inv = mp.inverse(jac)
+        except ZeroDivisionError:
+            return None
+        saved = iv.dps
+        iv.dps = _DIGITS
+        try:
+            radius = [abs(v) * mp.mpf(10) ** (-25) for v in y]
+            box = [iv.mpf([v - r, v + r]) for v, r in zip(y, radius, strict=True)]
+            point = [iv.mpf(v) for v in y]
+            f_pt, _ = f_and_j(point, iv)
+            _, j_box = f_and_j(box, iv)
+            yinv = iv.matrix([[iv.mpf(inv[i, k]) for k in range(n)] for i in range(n)])
+            kraw = iv.matrix([[p] for p in point]) - yinv * f_pt
+            step = iv.matrix([[b - p] for b, p in zip(box, point, strict=True)])
+            kraw += (iv.eye(n) - yinv * j_box) * step
+            inside = all(kraw[i].a > box[i].a and kraw[i].b < box[i].b for i in range(n))
+        finally:
+            iv.dps = saved
+    if not inside:
+        return None
+    if any(b.a <= 0 for b in box):
+        return None
+    return tuple(y)
+
+
+def polish(E: Any, G: Any, x: Any) -> tuple[tuple[Any, ...], float]:
+    """Refine a numerical root in 50-digit arithmetic (mpmath).
+
+    Levenberg-Marquardt steps, for any number of equations and at singular roots, where the
+    Jacobian loses rank (the steps then converge linearly rather than quadratically, so 120 are
+    allowed:
+    a network's hidden mode makes its roots double). Returns the point (mpf values) and its
+    relative residual (each equation divided by the size of its terms). A point that leaves
+    the positive orthant is returned as it was.
+    """
+    import mpmath
+    from mpmath import mp
+
+    rows = E.tolist()
+    cols = [[(c.numerator, c.denominator) for c in col] for col in G.T.tolist()]
+    n, m = E.shape[1], G.shape[1]
+    with mpmath.workdps(_DIGITS):
+        coeffs = [[mp.mpf(p) / q for p, q in col] for col in cols]
+
+        def evaluate(y: list[Any]) -> tuple[Any, Any, Any]:
+            mono = [_prod(y, row) for row in rows]
+            f = mp.matrix(m, 1)
+            size = [mp.mpf(0)] * m
+            jac = mp.matrix(m, n)
+            for j, col in enumerate(coeffs):
+                for mo, row, c in zip(mono, rows, col, strict=True):
+                    if c == 0:
+                        continue
+                    f[j] += c * mo
+                    size[j] += abs(c * mo)
+                    for i, e in enumerate(row):
+                        if e:
+                            jac[j, i] += c * e * mo / y[i]
+            return f, jac, size
+
+        y = [mp.mpf(float(v)) for v in x]
+        f, jac, size = evaluate(y)
+
+        def weighted(f: Any, jac: Any, size: Any) -> tuple[Any, Any]:
+            w = [1 / sj if sj else mp.mpf(1) for sj in size]
+            fw = mp.matrix([f[j] * w[j] for j in range(m)])
+            jw = mp.matrix([[jac[j, i] * w[j] for i in range(n)] for j in range(m)])
+            return fw, jw
+
+        fw, jw = weighted(f, jac, size)
+        mu = mp.mpf(10) ** -3
+        for _ in range(120):  # Levenberg-Marquardt: damping mu * max diag(J^T J)
+            a = jw.T * jw
+            top = max(a[i, i] for i in range(n))
+            try:
+                step = mp.lu_solve(a + mu * top * mp.eye(n), jw.T * fw)
+            except ZeroDivisionError:
+                break
+            trial = [y[i] - step[i] for i in range(n)]
+            better = False
+            if all(v > 0 for v in trial):
+                f_t, jac_t, size_t = evaluate(trial)
+                fw_t, jw_t = weighted(f_t, jac_t, size_t)
+                better = mp.norm(fw_t) < mp.norm(fw)
+            if better:
+                y, f, jac, size, fw, jw = trial, f_t, jac_t, size_t, fw_t, jw_t
+                mu = max(mu / 10, mp.mpf(10) ** (-2 * _DIGITS))
+            else:
+                mu *= 10
+                if mu > 10**10:
+                    break
+        residual = mp.norm(mp.matrix([f[j] / size[j] if size[j] else f[j] for j in range(m)]))
+    return tuple(y), float(residual)
+
+
+def _simplest_rationals(x: Sequence[Any], tol: float) -> list[Fraction]:
+    """Each value's simplest fraction (smallest denominator) within relative ``tol``."""
+    out = []
+    for v in x:
+        f = Fraction(float(v))
+        lo, hi = f * Fraction(1 - tol), f * Fraction(1 + tol)
+        out.append(_simplest_between(lo, hi))
+    return out
+
+
+def _simplest_between(lo: Fraction, hi: Fraction) -> Fraction:
+    """The fraction with the smallest denominator in ``[lo, hi]`` (``0 < lo <= hi``), by the
+    continued-fraction (Stern-Brocot) descent."""
+    floor = lo.numerator // lo.denominator
+    if Fraction(floor) == lo or floor + 1 <= hi:
+        return Fraction(floor) if Fraction(floor) == lo else Fraction(floor + 1)
+    rest_lo, rest_hi = lo - floor, hi - floor  # both in (0, 1)
+    return floor + 1 / _simplest_between(1 / rest_hi, 1 / rest_lo)
+
+
+def certify(E: Any, G: Any, x: Any, *, refine: bool = True) -> Certified | None:
+    """Prove that the system ``(E, G)`` (exact rational ``G``) has a positive root at or near
+    the point ``x`` (module notes), refined first by :func:`polish` unless ``refine`` is False
+    (the caller did it); None when neither step succeeds."""
+    y = polish(E, G, x)[0] if refine else tuple(x)
+    for tol in (1e-12, 1e-9, 1e-6):
+        guess = _simplest_rationals(y, tol)
+        if all(v > 0 for v in guess) and _exact_zero(E, G, guess):
+            return Certified(tuple(guess), True, "exact rational values")
+    n, m = E.shape[1], G.shape[1]
+    if m > n:
+        return None
+    x = np.array([float(v) for v in y])
+    # pin the surplus values to nearby rationals, trying the best-conditioned choice first
+    if m < n:
+        jac = _float_jacobian(E, G, x)
+        choices = sorted(
+            itertools.combinations(range(n), n - m),
+            key=lambda c: -_smallest_singular(np.delete(jac, list(c), axis=1)),
+        )
+    else:
+        choices = [()]
+    for pinned in choices[:3]:
+        pins = {i: Fraction(float(x[i])).limit_denominator(10**4) for i in pinned}
+        e2, g2 = _pin(E, G, pins) if pins else (E, G)
+        if g2.shape[1] != e2.shape[1]:
+            continue
+        rest = [float(x[i]) for i in range(n) if i not in pins]
+        root = _newton_krawczyk(e2, g2, rest)
+        if root is None:
+            continue
+        it = iter(root)
+        values = tuple(pins[i] if i in pins else next(it) for i in range(n))
+        how = "Krawczyk's interval test proves a root within 1e-25 of these values"
+        if pins:
+            how += " (with " + ", ".join(f"x{i} = {pins[i]}" for i in pins) + " pinned)"
+        return Certified(values, False, how)
+    return None
+
+
+def _float_jacobian(E: Any, G: Any, x: Any) -> Any:
+    Ef = np.asarray(E, dtype=float)
+    mono = np.exp(Ef @ np.log(x))
+    return np.einsum("m,mi,mj->ji", mono, Ef, np.asarray(G, dtype=float)) / x[None, :]
+
+
+def _smallest_singular(a: Any) -> float:
+    scale = np.max(np.abs(a), axis=0)
+    scale[scale == 0] = 1.0
+    return float(np.linalg.svd(a / scale, compute_uv=False)[-1])
