@@ -156,3 +156,62 @@ def test_a_deferred_search_that_wins_is_not_rejected(monkeypatch: pytest.MonkeyP
     res = core.synthesize(TARGET, "auto", domain="electrical")
     assert res.method == "series-parallel"
     assert "series-parallel" not in dict(res.rejected)
+
+
+def _six(reactive: int) -> Any:
+    """A stand-in with six elements and ``reactive`` reactive ones, for Z = (s + 2)/(s + 1)
+    (resistors split in series, the capacitor into equal ones in parallel)."""
+
+    def make() -> Realisation:
+        caps = [Capacitor(sympy.Rational(1, reactive)) for _ in range(reactive)]
+        halves = 6 - reactive - 1  # resistors in the series part; one resistor in the RC part
+        parts = [Resistor(sympy.Rational(1, halves)) for _ in range(halves)]
+        return Realisation(series(*parts, parallel(Resistor(1), *caps)))
+
+    return make
+
+
+def test_deferred_searches_run_best_floor_first(monkeypatch: pytest.MonkeyPatch) -> None:
+    # bridge can reach (0, 6, 2), series-parallel only (0, 6, 3): the bridge search runs first,
+    # and its two-reactive result makes the series-parallel search pointless
+    calls = _patch(
+        monkeypatch,
+        {
+            ("series-parallel", True): DeferredSearch("slow search left", (0, 6, 3)),
+            ("series-parallel", False): _six(3),
+            ("bridge", True): DeferredSearch("slow search left", (0, 6, 2)),
+            ("bridge", False): _six(2),
+            ("bott-duffin-simplified", False): _large,
+        },
+    )
+    res = core.synthesize(TARGET, "auto", domain="electrical")
+    assert res.method == "bridge" and res.network.reactive_count == 2
+    assert calls.index(("bridge", False)) < len(calls)
+    assert ("series-parallel", False) not in calls
+    assert "skipped: at best 6 elements (3 reactive)" in dict(res.rejected)["series-parallel"]
+
+
+def test_a_tie_still_runs_the_method_earlier_in_the_registry(
+    monkeypatch: pytest.MonkeyPatch,
+) -> None:
+    # the bridge search runs first but only ties series-parallel's floor: series-parallel comes
+    # first in the registry, so it still runs, and wins the tie
+    calls = _patch(
+        monkeypatch,
+        {
+            ("series-parallel", True): DeferredSearch("slow search left", (0, 6, 3)),
+            ("series-parallel", False): _six(3),
+            ("bridge", True): DeferredSearch("slow search left", (0, 6, 2)),
+            ("bridge", False): _six(3),
+        },
+    )
+    res = core.synthesize(TARGET, "auto", domain="electrical")
+    assert calls.index(("bridge", False)) < calls.index(("series-parallel", False))
+    assert res.method == "series-parallel"
+
+
+def test_six_element_stand_ins_realise_the_target() -> None:
+    for r in (2, 3):
+        net = _six(r)().network
+        assert net.impedance() == TARGET
+        assert (net.element_count, net.reactive_count) == (6, r)

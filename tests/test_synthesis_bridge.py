@@ -26,7 +26,7 @@ from netsynth import Immittance
 from netsynth.errors import NotRealisableError
 from netsynth.network import Network
 from netsynth.synthesis import synthesize
-from netsynth.synthesis.bridge import bridge, bridge_classes, bridge_network
+from netsynth.synthesis.bridge import bridge, bridge_classes, bridge_network, bridge_quick
 
 Q = sympy.Rational
 W = np.logspace(-2, 2, 41)
@@ -251,3 +251,43 @@ def test_non_regular_bridge_impedances_are_found() -> None:
         if found == 3:
             break
     assert found == 3
+
+
+# Six elements built on a bridge. The two exact targets are impedances of six-element networks
+# built here with small integer values (so a realisation is known by construction); for both,
+# the five-element bridge decision and the six-element series-parallel proof show that no
+# smaller bridge and no six-element series-parallel network exists (checked once, 100 s each).
+SIX_BRIDGE = [
+    (Immittance([12, 5, 6], [28, 13, 3]), "bridge(1a: C1, 1b: R1, a0: R2, b0: C2, ab: R3 | L1)"),
+    (Immittance([100, 22, 5], [10, 27, 7]), "bridge(1a: L1, 1b: R1, a0: R2, b0: L2, ab: R3 | C1)"),
+]
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("z, shape", SIX_BRIDGE)
+def test_six_element_bridge_realises_exactly(z: Immittance, shape: str) -> None:
+    from netsynth.synthesis.core import DeferredSearch
+
+    with pytest.raises(DeferredSearch) as info:  # auto's quick pass leaves the search for later
+        bridge_quick(z)
+    assert info.value.floor == (0, 6, 2)
+    real = bridge(z)
+    net = real.network
+    assert (net.element_count, net.reactive_count) == (6, 3)
+    assert net.impedance() == z  # exact: the values are rationals
+    assert shape in real.steps[-1] and "exact rational values" in real.steps[-1]
+    numeric_check(net, z, rtol=1e-12)
+
+
+@pytest.mark.slow
+def test_six_element_bridge_for_a_target_that_needs_seven_series_parallel() -> None:
+    # (7s^2+9s+2)/(4s^2+s+4) needs seven elements in series-parallel form (proved in
+    # test_synthesis_series_parallel); R + a five-element bridge does it with six. Its values
+    # are a degenerate (double) root of the coefficient equations, refined in 50 digits but not
+    # proved, so the result is verified to a tolerance, and checked here by nodal analysis.
+    z = Immittance([7, 9, 2], [4, 1, 4])
+    res = synthesize(z, "bridge", domain="electrical")
+    assert (res.network.element_count, res.network.reactive_count) == (6, 3)
+    assert res.verification.passed and res.verification.rel_error < 1e-12
+    numeric_check(res.network, z, rtol=1e-10)
+    assert "not proved" in res.steps[-1]

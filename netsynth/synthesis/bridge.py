@@ -1,4 +1,4 @@
-"""Five-element Wheatstone bridges of R, L and C for biquadratic impedances.
+"""Wheatstone bridges of R, L and C for biquadratic impedances: five elements, and six.
 
 :func:`bridge` is the ``"bridge"`` method of :func:`netsynth.synthesis.synthesize`. It realises
 a biquadratic impedance ``Z = (a s^2 + b s + c)/(d s^2 + e s + f)`` with a five-element
@@ -60,6 +60,25 @@ the tests. For float targets "none was found" is not a proof. Non-biquadratic ta
 biquadratics with no bridge, raise :class:`~netsynth.errors.NotRealisableError` naming
 ``bott-duffin`` as the fallback.
 
+Six elements (a bridge with one more element)
+---------------------------------------------
+For a non-regular exact or float target that no five-element bridge realises, :func:`bridge`
+then searches the 1134 six-element networks that are not series-parallel
+(:func:`netsynth.synthesis._sp_catalogue.bridge_shapes`; auto runs this as a deferred search
+whose best possible result is six elements, two reactive). The 228 or so whose behaviour at 0
+and infinity matches are each searched numerically, 40 starts at once
+(:func:`netsynth.synthesis._shape_numeric.batched_roots`), and what is found is proved when it
+can be (:func:`netsynth.synthesis._certify.certify`: exact small rationals, else Krawczyk's
+interval test). Most solutions are degenerate: three reactive elements give a biquadratic only
+when one natural mode is hidden from the port, and in a reciprocal network a mode's residue is
+the square of its coupling, so the coefficient equations have a double root there (their
+Jacobian is singular) and no interval test applies. Those values are refined in 50-digit
+arithmetic and kept when the residual is at round-off level (``1e-25``), and the steps say they
+are not proved; the result is then verified to a tolerance. A bridge whose arms are equal in
+pairs under its half-turn is also tried with equal values, where the mode is hidden
+structurally (its root in the full space is flatter still). About 8 s on two cores. Finding
+nothing is not a proof.
+
 References
 ----------
 .. [JiangSmith2011] J. Z. Jiang and M. C. Smith, "Regular positive-real functions and five-element
@@ -83,9 +102,9 @@ from ..elements import Capacitor, Inductor, Resistor
 from ..errors import NotRealisableError
 from ..network import Branch, GraphNetwork, Network
 from ..rational import Immittance, s
-from .core import Realisation, checked_impedance
+from .core import DeferredSearch, Realisation, checked_impedance
 
-__all__ = ["bridge", "bridge_classes", "bridge_network", "ARMS"]
+__all__ = ["bridge", "bridge_quick", "bridge_classes", "bridge_network", "ARMS"]
 
 #: The arms of the bridge, ``Z1 ... Z5``, as (from, to) node pairs; the port is ``1-0``.
 ARMS: tuple[tuple[str, str], ...] = (("1", "a"), ("1", "b"), ("a", "0"), ("b", "0"), ("a", "b"))
@@ -397,7 +416,9 @@ def _show(v: Any) -> str:
 
 
 def bridge(z: Immittance) -> Realisation:
-    """A five-element Wheatstone bridge (one R, L or C per arm) realising a biquadratic ``z``.
+    """A network built on a Wheatstone bridge realising a biquadratic ``z``: a five-element
+    bridge (one R, L or C per arm) or, for a non-regular target that none realises, a
+    six-element one (a bridge with one more element; :func:`_six_element_search`).
 
     Parameters
     ----------
@@ -414,7 +435,7 @@ def bridge(z: Immittance) -> Realisation:
     Raises
     ------
     NotRealisableError
-        When ``z`` is not biquadratic or no five-element bridge was found (use ``bott-duffin``).
+        When ``z`` is not biquadratic or no such network was found (use ``bott-duffin``).
     NotPositiveRealError, InvalidValueError
         For a target that is not positive-real or has free parameters.
 
@@ -425,7 +446,18 @@ def bridge(z: Immittance) -> Realisation:
     >>> bridge(Immittance([1, 1, 1], [1, 1, 4])).network.element_count
     5
     """
-    z, _report = checked_impedance(z)
+    return _bridge(z, six=True)
+
+
+def bridge_quick(z: Immittance) -> Realisation:
+    """:func:`bridge` without the six-element search, for ``auto``: where only that search is
+    left, it raises :class:`~netsynth.synthesis.core.DeferredSearch` (best possible result: six
+    elements, two reactive)."""
+    return _bridge(z, six=False)
+
+
+def _bridge(z: Immittance, six: bool) -> Realisation:
+    z, report = checked_impedance(z)
     if z.is_zero or z.degree != 2:
         raise NotRealisableError(
             f"the bridge method realises biquadratic (McMillan degree 2) impedances; Z = {z} has "
@@ -504,23 +536,242 @@ def bridge(z: Immittance) -> Realisation:
         _check(real, z)
         return Realisation(real, tuple(steps))
     if proved:
-        raise NotRealisableError(
+        five = (
             f"no five-element Wheatstone bridge (one resistor, inductor or capacitor per arm, two "
             f"to four reactive) realises Z = {z}: proved by an exact Groebner-basis decision over "
-            "every kind class; use 'bott-duffin' or 'bott-duffin-simplified' (transformerless, "
-            "any degree) or 'series-parallel'"
+            "every kind class"
         )
-    why = (
-        "numerical search: not a proof"
-        if not exact_target or decide
-        else "numerical search only: Z has a pole or zero at s = 0 or infinity, so "
-        "'series-parallel' realises it with at most four elements"
+    else:
+        why = (
+            "numerical search: not a proof"
+            if not exact_target or decide
+            else "numerical search only: Z has a pole or zero at s = 0 or infinity, so "
+            "'series-parallel' realises it with at most four elements"
+        )
+        five = (
+            f"no five-element Wheatstone bridge with two to four reactive elements was found for "
+            f"Z = {z} ({why})"
+        )
+    advice = (
+        "use 'bott-duffin' or 'bott-duffin-simplified' (transformerless, any degree) or "
+        "'series-parallel'"
     )
-    raise NotRealisableError(
-        f"no five-element Wheatstone bridge with two to four reactive elements was found for "
-        f"Z = {z} ({why}); use 'bott-duffin' or 'bott-duffin-simplified' (transformerless, "
-        "any degree) or 'series-parallel'"
+    # six elements: only where no series-parallel network of five or fewer can do (a regular
+    # target has one, Jiang & Smith 2011; a zero coefficient gives one of at most four)
+    if report.regular or not all(c != 0 for c in (*nc, *dc)):
+        raise NotRealisableError(f"{five}; {advice}")
+    if not six:
+        raise DeferredSearch(
+            f"{five}; the six-element search (a bridge with one more element) was not run",
+            floor=(0, 6, 2),
+        )
+    found6 = _six_element_search(n_scaled, d_scaled, steps)
+    if found6 is None:
+        raise NotRealisableError(
+            f"{five}; no six-element network built on a bridge (a bridge with one more element "
+            f"in series, in parallel or in an arm) was found either ({steps[-1]}); {advice}"
+        )
+    shape, values = found6
+    six_net = _build_unscaled(shape, values, w0, z0)
+    _check_network(six_net, z)
+    return Realisation(six_net, tuple(steps))
+
+
+def _six_element_search(
+    n_scaled: Sequence[Any], d_scaled: Sequence[Any], steps: list[str]
+) -> tuple[Any, tuple[Any, ...]] | None:
+    """A six-element network built on a bridge (:func:`._sp_catalogue.bridge_shapes`) for the
+    scaled target, or None.
+
+    The candidates are the shapes with a resistor, an inductor and a capacitor (RL and RC
+    impedances are regular) whose impedance has the target's behaviour at 0 and infinity and
+    degree at least 2, in order of reactive count. Each is searched numerically
+    (:func:`._shape_numeric.batched_roots`: 40 Levenberg-Marquardt starts at once, relative
+    residuals), and a point with every value in ``[1e-4, 1e4]`` of the unit-scaled target and a
+    residual below ``1e-6`` is then proved (:func:`._certify.certify`: exact small rationals,
+    or Krawczyk's interval test) or, failing that, kept only if its residual is at round-off
+    level (``1e-12``), as values that are not proved. The first shape that gives a proved root
+    wins; otherwise the first with an unproved one. Not a proof when nothing is found: a
+    numerical search can miss a solution.
+
+    Returns ``(shape, element values in the scaled units)``: rationals when exact, else floats.
+    """
+    import time
+    from contextlib import closing
+
+    from . import _sp_catalogue as cat
+    from ._parallel import ordered_map
+    from ._shape_numeric import shape_form
+
+    start = time.perf_counter()
+    target = _orders(sympy.Poly(list(n_scaled), s), sympy.Poly(list(d_scaled), s))
+    matching = []
+    for sh in cat.bridge_shapes():
+        form = shape_form(sh)  # built here, so forked workers inherit the cache
+        if not {"R", "L", "C"} <= set(form.kinds):
+            continue
+        if (form.order_at_zero, form.order_at_infinity) == target and form.degree >= 2:
+            matching.append((form.reactive, cat.shape_text(sh), sh))
+    matching.sort(key=lambda m: (m[0], m[1]))
+    jobs = [(sh, list(n_scaled), list(d_scaled)) for _, _, sh in matching]
+    fallback: tuple[str, Any, tuple[Any, ...], str] | None = None
+    with closing(ordered_map(_fit_six, jobs)) as fits:
+        for (_, text, sh), fit in zip(matching, fits, strict=True):
+            if fit is None:
+                continue
+            values, how, proved = fit
+            if proved:
+                fallback = (text, sh, values, how)
+                break
+            if fallback is None:
+                fallback = (text, sh, values, how)
+    elapsed = time.perf_counter() - start
+    if fallback is None:
+        steps.append(
+            f"6 elements: none of the {len(matching)} networks built on a bridge that could "
+            f"realise Z was fitted (numerical search, 40 starts each, {elapsed:.1f} s; not a "
+            "proof)"
+        )
+        return None
+    text, sh, values, how = fallback
+    steps.append(
+        f"6 elements: {len(matching)} of {len(cat.bridge_shapes())} networks built on a bridge "
+        f"can realise Z; {text} fits, {how} ({elapsed:.1f} s)"
     )
+    return sh, values
+
+
+def _fit_six(job: tuple[Any, list[Any], list[Any]]) -> tuple[tuple[Any, ...], str, bool] | None:
+    """One six-element shape: ``(element values, how they were found, proved)`` or None; a job
+    of :func:`netsynth.synthesis._parallel.ordered_map` (see :func:`_six_element_search`).
+
+    A bridge whose arms are equal in pairs under its half-turn (``1-a`` with ``b-0``, ``1-b``
+    with ``a-0``) is also tried with equal values there: the half-turn then hides one natural
+    mode from the port for every value, which makes the impedance biquadratic structurally. In
+    the full parameter space such a solution is a highly degenerate root (the residual grows
+    like the fourth power of the distance), which a numerical search cannot refine.
+    """
+    from fractions import Fraction
+
+    from ._shape_numeric import equations, shape_form
+
+    shape, num, den = job
+    form = shape_form(shape)
+    g = equations(form, num, den)
+    found = _fit_system(form.exponents, g)
+    pairs = _half_turn_pairs(shape)
+    if pairs and (found is None or not found[2]):
+        sym = _fit_system(_identify(form.exponents, pairs), g)
+        if sym is not None and (found is None or sym[2]):
+            found = (
+                _expand(sym[0], pairs, len(form.kinds)),
+                sym[1] + ", with the arms equal in pairs under the bridge's half-turn",
+                sym[2],
+            )
+    if found is None:
+        return None
+    params, how, proved = found
+    out = []
+    for kind, v in zip(form.kinds, params, strict=True):
+        if isinstance(v, Fraction):
+            value = sympy.Rational(v.numerator, v.denominator)
+            out.append(1 / value if kind == "C" else value)
+        else:
+            out.append(1.0 / float(v) if kind == "C" else float(v))
+    return tuple(out), how, proved
+
+
+def _fit_system(exponents: Any, g: Any) -> tuple[tuple[Any, ...], str, bool] | None:
+    """Search the system numerically and prove what is found (:func:`_six_element_search`):
+    ``(parameters, how, proved)`` or None."""
+    from ._certify import certify, polish
+    from ._shape_numeric import batched_roots
+
+    points, residuals = batched_roots(exponents, g)
+    inside = np.all((points > 1e-4) & (points < 1e4), axis=1) & (residuals < 1e-6)
+    order = [int(i) for i in np.argsort(residuals) if inside[i]]
+    tried: list[Any] = []
+    unproved: tuple[tuple[Any, ...], float] | None = None
+    for i in order:
+        if len(tried) == 3:
+            break
+        if any(np.allclose(points[i], t, rtol=1e-3) for t in tried):
+            continue
+        tried.append(points[i])
+        point, residual = polish(exponents, g, points[i])
+        proof = certify(exponents, g, point, refine=False)
+        if proof is not None:
+            return proof.values, proof.how, True
+        if residual < 1e-25 and (unproved is None or residual < unproved[1]):
+            unproved = (point, residual)
+    if unproved is None:
+        return None
+    how = (
+        f"values found numerically (relative residual {unproved[1]:.1g} in 50-digit "
+        "arithmetic; a degenerate root, not proved)"
+    )
+    return unproved[0], how, False
+
+
+def _half_turn_pairs(shape: Any) -> list[tuple[int, int]]:
+    """Parameter index pairs ``(i, j)`` that the bridge's half-turn (swap 1 with 0 and a with
+    b: arms 1-a and b-0, 1-b and a-0) exchanges, when the arms are equal in pairs; else []."""
+    from ._shape_numeric import _count
+
+    def find(sh: Any, offset: int) -> tuple[Any, int] | None:
+        if isinstance(sh, str):
+            return None
+        if sh[0] == "B":
+            return sh, offset
+        for child in sh[1]:
+            hit = find(child, offset)
+            if hit is not None:
+                return hit
+            offset += _count(child)
+        return None
+
+    hit = find(shape, 0)
+    if hit is None:
+        return []
+    (_, arms), offset = hit
+    if arms[0] != arms[3] or arms[1] != arms[2]:
+        return []
+    starts = [offset]
+    for arm in arms[:-1]:
+        starts.append(starts[-1] + _count(arm))
+    pairs = []
+    for a, b in ((0, 3), (1, 2)):
+        pairs += [(starts[a] + k, starts[b] + k) for k in range(_count(arms[a]))]
+    return pairs
+
+
+def _identify(exponents: Any, pairs: Sequence[tuple[int, int]]) -> Any:
+    """Exponents with ``x_j`` set equal to ``x_i`` for each pair (column ``j`` added to ``i``,
+    then dropped)."""
+    e = np.array(exponents, dtype=np.int64)
+    for i, j in pairs:
+        e[:, i] += e[:, j]
+    return np.delete(e, [j for _, j in pairs], axis=1)
+
+
+def _expand(values: Sequence[Any], pairs: Sequence[tuple[int, int]], n: int) -> tuple[Any, ...]:
+    """The full parameter list from the values of :func:`_identify`'s system."""
+    dropped = {j: i for i, j in pairs}
+    it = iter(values)
+    kept = {k: next(it) for k in range(n) if k not in dropped}
+    return tuple(kept[dropped.get(k, k)] for k in range(n))
+
+
+def _build_unscaled(shape: Any, values: Sequence[Any], w0: sympy.Expr, z0: sympy.Expr) -> Network:
+    """The network of ``shape`` for the target itself: R -> z0 R, L -> z0 L / w0,
+    C -> C / (z0 w0) (values from the search on ``Zn(s) = Z(w0 s)/z0``)."""
+    from . import _sp_catalogue as cat
+
+    out: list[Any] = []
+    for k, v in zip(cat.leaf_kinds(shape), values, strict=True):
+        f = z0 if k == "R" else z0 / w0 if k == "L" else 1 / (z0 * w0)
+        out.append(v * f if isinstance(v, sympy.Basic) else float(v) * float(f))
+    return cat.build(shape, out)
 
 
 _TIERS = (2, 3, 4)  # reactive elements; one reactive arm gives degree <= 1, five are lossless
@@ -673,6 +924,10 @@ def _unscale(
 
 
 def _check(network: GraphNetwork, z: Immittance) -> None:
+    _check_network(network, z)
+
+
+def _check_network(network: Network, z: Immittance) -> None:
     """Numerical nodal check on a frequency grid (a cheap guard; synthesize verifies exactly)."""
     w = np.logspace(-3, 3, 13)
     got = network.impedance_at(1j * w)

@@ -133,8 +133,10 @@ METHODS: dict[str, MethodSpec] = {
         MethodSpec(
             "bridge",
             "bridge:bridge",
-            "five-element Wheatstone bridges, two to four reactive elements (biquadratics)",
+            "Wheatstone bridges of five elements, then six (a bridge with one more element), "
+            "for biquadratics",
             floor=(0, 5, 2),
+            quick="bridge:bridge_quick",
         ),
         MethodSpec(
             "foster1", "foster:foster1", "Foster I: series of parallel sections (LC, RC, RL)"
@@ -531,40 +533,51 @@ def synthesize(
         found: list[tuple[tuple[int, int, int], str, Realisation]] = []
         failures: dict[str, str] = {}  # method -> why it gave no network (last word kept)
         deferred: list[tuple[str, tuple[int, int, int]]] = []
-        # quick variants first, then the slow searches that could still win (DeferredSearch)
-        for name, quick in [(n, True) for n in pool] + [(n, False) for n in pool]:
-            if not quick and name not in dict(deferred):
-                continue
-            floor = METHODS[name].floor if quick else dict(deferred)[name]
-            if floor is not None:
-                better = [(key, n) for key, n, _ in found if key <= floor]
-                if better:  # cannot beat what is in hand
-                    key, by = better[0]
-                    failures[name] = (
-                        f"skipped: at best {_describe_key(floor)}, and {by} already gave "
-                        f"{_describe_key(key)}"
-                        + (f" (after: {failures[name]})" if name in failures else "")
-                    )
-                    continue
+        rank = {n: i for i, n in enumerate(pool)}
+
+        def beaten(name: str, floor: tuple[int, int, int]) -> tuple[Any, str] | None:
+            """A result in hand that ``name`` cannot beat: a better one, or an equal one from
+            a method earlier in the registry (which wins the tie)."""
+            for key, by, _ in found:
+                if key < floor or (key == floor and rank[by] < rank[name]):
+                    return key, by
+            return None
+
+        def attempt(name: str, quick: bool, floor: tuple[int, int, int] | None) -> None:
+            if floor is not None and (hit := beaten(name, floor)) is not None:
+                key, by = hit
+                failures[name] = (
+                    f"skipped: at best {_describe_key(floor)}, and {by} already gave "
+                    f"{_describe_key(key)}"
+                    + (f" (after: {failures[name]})" if name in failures else "")
+                )
+                return
             try:
                 real = _run(METHODS[name], z, quick=quick)
             except DeferredSearch as exc:
                 deferred.append((name, exc.floor))
                 failures[name] = str(exc)
-                continue
+                return
             except NotRealisableError as exc:
                 failures[name] = str(exc)
-                continue
+                return
             failures.pop(name, None)  # a deferred search that succeeded is no rejection
             net = real.network
             tr = sum(1 for t in net.two_ports() if t.kind == "transformer")
             found.append(((1 if tr else 0, net.element_count, net.reactive_count), name, real))
+
+        # quick variants first, then the slow searches that could still win (DeferredSearch),
+        # the one with the best possible result first (ties: registry order)
+        for name in pool:
+            attempt(name, True, METHODS[name].floor)
+        for name, floor in sorted(deferred, key=lambda d: (d[1], rank[d[0]])):
+            attempt(name, False, floor)
         if not found:
             raise NotRealisableError(
                 "no method realises the target: "
                 + "; ".join(f"{n}: {why}" for n, why in failures.items())
             )
-        found.sort(key=lambda item: item[0])  # stable: ties keep the registry's order
+        found.sort(key=lambda item: (item[0], rank[item[1]]))  # ties: the registry's order
         _, chosen, real = found[0]
         candidates = tuple((n, k[1], k[2], bool(k[0])) for k, n, _ in found)
         rejected = tuple((n, failures[n]) for n in pool if n in failures)
