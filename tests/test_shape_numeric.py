@@ -1,6 +1,7 @@
-"""A shape's impedance as arrays (``_shape_numeric``) against two other engines: the symbolic
-shape impedance of ``_sp_catalogue.shape_polys`` (sympy ``Poly`` arithmetic) and nodal analysis
-of the built network (``GraphNetwork.impedance_at``), at random values."""
+"""A shape's impedance as arrays (``_shape_numeric``) against the symbolic shape impedance of
+``_sp_catalogue.shape_polys`` (sympy ``Poly`` arithmetic; it shares the bridge formula,
+``bridge_pq``) and, independently, nodal analysis of the built network
+(``GraphNetwork.impedance_at``) at random values."""
 
 from __future__ import annotations
 

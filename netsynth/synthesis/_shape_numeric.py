@@ -91,18 +91,10 @@ def shape_form(shape: Any) -> ShapeForm:
             return {"R": (x, R.one), "L": (x * s, R.one), "C": (x, s)}[sh]
         op, children = sh
         parts = [walk(c) for c in children]
-        if op == "B":  # Z1 ... Z5 = p_i/q_i in the bridge formula, cleared of denominators
-            (p1, q1), (p2, q2), (p3, q3), (p4, q4), (p5, q5) = parts
-            s12, s34 = p1 * q2 + p2 * q1, p3 * q4 + p4 * q3
-            num = (
-                p1 * p2 * s34 * q5
-                + p3 * p4 * s12 * q5
-                + p5 * (p1 * q3 + p3 * q1) * (p2 * q4 + p4 * q2)
-            )
-            den = s12 * s34 * q5 + p5 * (
-                p1 * q2 * q3 * q4 + q1 * p2 * q3 * q4 + q1 * q2 * p3 * q4 + q1 * q2 * q3 * p4
-            )
-            return num, den
+        if op == "B":
+            from ._sp_catalogue import bridge_pq
+
+            return bridge_pq(parts)
         P, Q = parts[0]
         for p, q in parts[1:]:
             P, Q = (P * q + p * Q, Q * q) if op == "S" else (P * p, P * q + p * Q)

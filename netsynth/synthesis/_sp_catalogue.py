@@ -57,6 +57,7 @@ __all__ = [
     "Shape",
     "shapes",
     "bridge_shapes",
+    "bridge_pq",
     "shape_text",
     "leaf_kinds",
     "ShapePolys",
@@ -181,6 +182,19 @@ def shape_text(shape: Shape, names: Sequence[str] | None = None) -> str:
     return walk(shape, "")
 
 
+def bridge_pq(arms: Sequence[tuple[Any, Any]]) -> tuple[Any, Any]:
+    """The bridge formula (module notes of :mod:`netsynth.synthesis.bridge`) for arm impedances
+    ``Z_i = p_i/q_i`` given as ``(p_i, q_i)``, cleared of denominators: ``(num, den)``. Works
+    for any polynomial type with ``+`` and ``*`` (sympy ``Poly``, sparse ring elements)."""
+    (p1, q1), (p2, q2), (p3, q3), (p4, q4), (p5, q5) = arms
+    s12, s34 = p1 * q2 + p2 * q1, p3 * q4 + p4 * q3
+    num = p1 * p2 * s34 * q5 + p3 * p4 * s12 * q5 + p5 * (p1 * q3 + p3 * q1) * (p2 * q4 + p4 * q2)
+    den = s12 * s34 * q5 + p5 * (
+        p1 * q2 * q3 * q4 + q1 * p2 * q3 * q4 + q1 * q2 * p3 * q4 + q1 * q2 * q3 * p4
+    )
+    return num, den
+
+
 @dataclass(frozen=True)
 class ShapePolys:
     """The impedance ``P/Q`` of a shape with symbolic element parameters.
@@ -226,18 +240,8 @@ def shape_polys(shape: Shape) -> ShapePolys:
                 return sympy.Poly(x * s, s), sympy.Poly(1, s)
             return sympy.Poly(x, s), sympy.Poly(s, s)
         op, children = sh
-        if op == "B":  # Z1 ... Z5 = p_i/q_i in the bridge formula, cleared of denominators
-            (p1, q1), (p2, q2), (p3, q3), (p4, q4), (p5, q5) = (walk(c) for c in children)
-            s12, s34 = p1 * q2 + p2 * q1, p3 * q4 + p4 * q3
-            num = (
-                p1 * p2 * s34 * q5
-                + p3 * p4 * s12 * q5
-                + p5 * (p1 * q3 + p3 * q1) * (p2 * q4 + p4 * q2)
-            )
-            den = s12 * s34 * q5 + p5 * (
-                p1 * q2 * q3 * q4 + q1 * p2 * q3 * q4 + q1 * q2 * p3 * q4 + q1 * q2 * q3 * p4
-            )
-            return num, den
+        if op == "B":
+            return bridge_pq([walk(c) for c in children])
         P, Q = walk(children[0])
         for child in children[1:]:
             p, q = walk(child)
