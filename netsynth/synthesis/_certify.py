@@ -159,9 +159,8 @@ def polish(E: Any, G: Any, x: Any) -> tuple[tuple[Any, ...], float]:
     """Refine a numerical root in 50-digit arithmetic (mpmath).
 
     Levenberg-Marquardt steps, for any number of equations and at singular roots, where the
-    Jacobian loses rank (the steps then converge linearly rather than quadratically, so 120 are
-    allowed:
-    a network's hidden mode makes its roots double). Returns the point (mpf values) and its
+    Jacobian loses rank and the steps converge linearly rather than quadratically (a network's
+    hidden mode makes its roots double), so 120 are allowed. Returns the point (mpf values) and its
     relative residual (each equation divided by the size of its terms). A point that leaves
     the positive orthant is returned as it was.
     """
