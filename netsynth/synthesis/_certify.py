@@ -89,28 +89,40 @@ def _pin(E: Any, G: Any, pins: dict[int, Fraction]) -> tuple[Any, Any]:
     return e2, g2[:, nonzero]
 
 
+def _evaluate(E: Any, G: Any, x: Sequence[Any], ctx: Any) -> tuple[Any, Any, list[Any]]:
+    """``f(x)``, the Jacobian ``J(x)`` and the size of each equation's terms
+    (``sum_k |G[k, j] x^E[k]|``), in the mpmath context ``ctx``: ``mp``, or ``iv`` for
+    rigorous enclosures (the derivative lowers an exponent rather than dividing by ``x``, so it
+    stays valid for intervals)."""
+    rows = E.tolist()
+    m, n = G.shape[1], E.shape[1]
+    mono = [_prod(list(x), row) for row in rows]
+    f = ctx.matrix(m, 1)
+    jac = ctx.matrix(m, n)
+    size: list[Any] = [ctx.mpf(0)] * m
+    for j, col in enumerate(G.T.tolist()):
+        for mo, row, coeff in zip(mono, rows, col, strict=True):
+            if coeff == 0:
+                continue
+            c = ctx.mpf(coeff.numerator) / coeff.denominator
+            f[j] += c * mo
+            size[j] += abs(c * mo)
+            for i, e in enumerate(row):
+                if e:
+                    lowered = [r - (k == i) for k, r in enumerate(row)]
+                    jac[j, i] += c * e * _prod(list(x), lowered)
+    return f, jac, size
+
+
 def _newton_krawczyk(E: Any, G: Any, x0: Any) -> tuple[Any, ...] | None:
     """Steps 2 of the module notes for a square system; the root's values, or None."""
     import mpmath
     from mpmath import iv, mp
 
     n = E.shape[1]
-    rows = E.tolist()
-    cols = [[(c.numerator, c.denominator) for c in col] for col in G.T.tolist()]
 
-    def f_and_j(x: list[Any], ctx: Any) -> tuple[Any, Any]:
-        mono = [_prod(x, row) for row in rows]
-        f = ctx.matrix(n, 1)
-        jac = ctx.matrix(n, n)
-        for j, col in enumerate(cols):
-            for m, row, (p, q) in zip(mono, rows, col, strict=True):
-                if p == 0:
-                    continue
-                c = ctx.mpf(p) / q
-                f[j] += c * m
-                for i, e in enumerate(row):
-                    if e:
-                        jac[j, i] += c * e * _prod(x, [r - (k == i) for k, r in enumerate(row)])
+    def f_and_j(x: Sequence[Any], ctx: Any) -> tuple[Any, Any]:
+        f, jac, _ = _evaluate(E, G, x, ctx)
         return f, jac
 
     with mpmath.workdps(_DIGITS):
@@ -167,30 +179,10 @@ def polish(E: Any, G: Any, x: Any) -> tuple[tuple[Any, ...], float]:
     import mpmath
     from mpmath import mp
 
-    rows = E.tolist()
-    cols = [[(c.numerator, c.denominator) for c in col] for col in G.T.tolist()]
     n, m = E.shape[1], G.shape[1]
     with mpmath.workdps(_DIGITS):
-        coeffs = [[mp.mpf(p) / q for p, q in col] for col in cols]
-
-        def evaluate(y: list[Any]) -> tuple[Any, Any, Any]:
-            mono = [_prod(y, row) for row in rows]
-            f = mp.matrix(m, 1)
-            size = [mp.mpf(0)] * m
-            jac = mp.matrix(m, n)
-            for j, col in enumerate(coeffs):
-                for mo, row, c in zip(mono, rows, col, strict=True):
-                    if c == 0:
-                        continue
-                    f[j] += c * mo
-                    size[j] += abs(c * mo)
-                    for i, e in enumerate(row):
-                        if e:
-                            jac[j, i] += c * e * mo / y[i]
-            return f, jac, size
-
         y = [mp.mpf(float(v)) for v in x]
-        f, jac, size = evaluate(y)
+        f, jac, size = _evaluate(E, G, y, mp)
 
         def weighted(f: Any, jac: Any, size: Any) -> tuple[Any, Any]:
             w = [1 / sj if sj else mp.mpf(1) for sj in size]
@@ -210,7 +202,7 @@ def polish(E: Any, G: Any, x: Any) -> tuple[tuple[Any, ...], float]:
             trial = [y[i] - step[i] for i in range(n)]
             better = False
             if all(v > 0 for v in trial):
-                f_t, jac_t, size_t = evaluate(trial)
+                f_t, jac_t, size_t = _evaluate(E, G, trial, mp)
                 fw_t, jw_t = weighted(f_t, jac_t, size_t)
                 better = mp.norm(fw_t) < mp.norm(fw)
             if better:
