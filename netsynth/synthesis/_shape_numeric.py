@@ -29,6 +29,8 @@ from typing import Any
 
 import numpy as np
 
+from ._sp_catalogue import bridge_pq, leaf_kinds
+
 __all__ = ["ShapeForm", "shape_form", "equations", "batched_roots"]
 
 
@@ -71,29 +73,22 @@ def _ring(n: int) -> Any:
     return ring([f"x{i}" for i in range(n)] + ["s"], ZZ)
 
 
-def _count(shape: Any) -> int:
-    return 1 if isinstance(shape, str) else sum(_count(c) for c in shape[1])
-
-
 @functools.cache
 def shape_form(shape: Any) -> ShapeForm:
     """The :class:`ShapeForm` of ``shape`` (cached: shapes are hashable tuples)."""
-    n = _count(shape)
+    kinds = leaf_kinds(shape)
+    n = len(kinds)
     R, *gens = _ring(n)
     xs, s = gens[:n], gens[n]
     params = iter(xs)
-    kinds: list[str] = []
 
     def walk(sh: Any) -> tuple[Any, Any]:
         if isinstance(sh, str):
             x = next(params)
-            kinds.append(sh)
             return {"R": (x, R.one), "L": (x * s, R.one), "C": (x, s)}[sh]
         op, children = sh
         parts = [walk(c) for c in children]
         if op == "B":
-            from ._sp_catalogue import bridge_pq
-
             return bridge_pq(parts)
         P, Q = parts[0]
         for p, q in parts[1:]:
@@ -115,7 +110,7 @@ def shape_form(shape: Any) -> ShapeForm:
         for m, c in terms:
             arr[index[m[:-1]], m[-1] - shift] += int(c)
     return ShapeForm(
-        kinds=tuple(kinds),
+        kinds=kinds,
         exponents=np.array(monos, dtype=np.int64).reshape(len(monos), n),
         p=p_arr,
         q=q_arr,

@@ -52,6 +52,7 @@ from ..network import Branch, GraphNetwork, Network, parallel, series
 from ..rational import s
 from ..search import ELECTRICAL_KINDS, enumerate_trees
 from ._exact_fit import is_positive, solve_positive
+from .bridge import _SYMMETRIES, ARMS
 
 __all__ = [
     "Shape",
@@ -116,15 +117,13 @@ def shapes(n: int) -> tuple[Shape, ...]:
     return tuple(_from_tree(t, memo) for t in enumerate_trees(n, ELECTRICAL_KINDS, min_elements=n))
 
 
-#: Port-preserving automorphisms of the bridge, as permutations of its arms (1-a, 1-b, a-0,
-#: b-0, a-b): swap a and b; swap the terminals 1 and 0; both.
-_BRIDGE_SYMMETRIES = ((0, 1, 2, 3, 4), (1, 0, 3, 2, 4), (2, 3, 0, 1, 4), (3, 2, 1, 0, 4))
 _KINDS = ("R", "L", "C")
 
 
 def _bridge(arms: Sequence[Shape]) -> Shape:
-    """The canonical bridge node: the least arm order over the bridge's symmetries."""
-    return ("B", min((tuple(arms[p[i]] for i in range(5)) for p in _BRIDGE_SYMMETRIES), key=repr))
+    """The canonical bridge node: the least arm order over the bridge's symmetries
+    (:data:`netsynth.synthesis.bridge._SYMMETRIES`)."""
+    return ("B", min((tuple(arms[p[i]] for i in range(5)) for p in _SYMMETRIES), key=repr))
 
 
 @functools.cache
@@ -404,8 +403,6 @@ def build(shape: Shape, values: Sequence[Any]) -> Network:
         op, children = sh
         parts = [walk(c) for c in children]
         if op == "B":
-            from .bridge import ARMS
-
             branches = tuple(Branch(part, nodes) for part, nodes in zip(parts, ARMS, strict=True))
             return GraphNetwork(branches, ("1", "0"))
         return series(*parts) if op == "S" else parallel(*parts)

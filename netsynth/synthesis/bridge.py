@@ -109,7 +109,8 @@ __all__ = ["bridge", "bridge_quick", "bridge_classes", "bridge_network", "ARMS"]
 #: The arms of the bridge, ``Z1 ... Z5``, as (from, to) node pairs; the port is ``1-0``.
 ARMS: tuple[tuple[str, str], ...] = (("1", "a"), ("1", "b"), ("a", "0"), ("b", "0"), ("a", "b"))
 
-# port-preserving automorphisms of the bridge graph, as permutations of the arms
+#: Port-preserving automorphisms of the bridge, as permutations of its arms (1-a, 1-b, a-0,
+#: b-0, a-b): swap a and b; swap the terminals 1 and 0; both.
 _SYMMETRIES = ((0, 1, 2, 3, 4), (1, 0, 3, 2, 4), (2, 3, 0, 1, 4), (3, 2, 1, 0, 4))
 _X = sympy.symbols("x0:5", positive=True)
 _NAMES = {"R": "resistor", "L": "inductor", "C": "capacitor"}
@@ -716,7 +717,7 @@ def _fit_system(exponents: Any, g: Any) -> tuple[tuple[Any, ...], str, bool] | N
 def _half_turn_pairs(shape: Any) -> list[tuple[int, int]]:
     """Parameter index pairs ``(i, j)`` that the bridge's half-turn (swap 1 with 0 and a with
     b: arms 1-a and b-0, 1-b and a-0) exchanges, when the arms are equal in pairs; else []."""
-    from ._shape_numeric import _count
+    from ._sp_catalogue import leaf_kinds
 
     def find(sh: Any, offset: int) -> tuple[Any, int] | None:
         if isinstance(sh, str):
@@ -727,7 +728,7 @@ def _half_turn_pairs(shape: Any) -> list[tuple[int, int]]:
             hit = find(child, offset)
             if hit is not None:
                 return hit
-            offset += _count(child)
+            offset += len(leaf_kinds(child))
         return None
 
     hit = find(shape, 0)
@@ -738,10 +739,10 @@ def _half_turn_pairs(shape: Any) -> list[tuple[int, int]]:
         return []
     starts = [offset]
     for arm in arms[:-1]:
-        starts.append(starts[-1] + _count(arm))
+        starts.append(starts[-1] + len(leaf_kinds(arm)))
     pairs = []
     for a, b in ((0, 3), (1, 2)):
-        pairs += [(starts[a] + k, starts[b] + k) for k in range(_count(arms[a]))]
+        pairs += [(starts[a] + k, starts[b] + k) for k in range(len(leaf_kinds(arms[a])))]
     return pairs
 
 
