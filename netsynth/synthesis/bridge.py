@@ -574,7 +574,7 @@ def _bridge(z: Immittance, six: bool) -> Realisation:
         )
     shape, values = found6
     six_net = _build_unscaled(shape, values, w0, z0)
-    _check_network(six_net, z)
+    _check(six_net, z)
     return Realisation(six_net, tuple(steps))
 
 
@@ -924,11 +924,7 @@ def _unscale(
     return bridge_network(kinds, out)
 
 
-def _check(network: GraphNetwork, z: Immittance) -> None:
-    _check_network(network, z)
-
-
-def _check_network(network: Network, z: Immittance) -> None:
+def _check(network: Network, z: Immittance) -> None:
     """Numerical nodal check on a frequency grid (a cheap guard; synthesize verifies exactly)."""
     w = np.logspace(-3, 3, 13)
     got = network.impedance_at(1j * w)
