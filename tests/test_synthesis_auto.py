@@ -186,7 +186,7 @@ def test_deferred_searches_run_best_floor_first(monkeypatch: pytest.MonkeyPatch)
     )
     res = core.synthesize(TARGET, "auto", domain="electrical")
     assert res.method == "bridge" and res.network.reactive_count == 2
-    assert calls.index(("bridge", False)) < len(calls)
+    assert ("bridge", False) in calls
     assert ("series-parallel", False) not in calls
     assert "skipped: at best 6 elements (3 reactive)" in dict(res.rejected)["series-parallel"]
 
