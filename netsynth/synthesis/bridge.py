@@ -589,10 +589,10 @@ def _six_element_search(
     degree at least 2, in order of reactive count. Each is searched numerically
     (:func:`._shape_numeric.batched_roots`: 40 Levenberg-Marquardt starts at once, relative
     residuals), and a point with every value in ``[1e-4, 1e4]`` of the unit-scaled target and a
-    residual below ``1e-6`` is then proved (:func:`._certify.certify`: exact small rationals,
-    or Krawczyk's interval test) or, failing that, kept only if its residual is at round-off
-    level (``1e-12``), as values that are not proved. The first shape that gives a proved root
-    wins; otherwise the first with an unproved one. Not a proof when nothing is found: a
+    residual below ``1e-6`` is then refined in 50 digits and proved (:func:`._certify.certify`:
+    exact small rationals, or Krawczyk's interval test) or, failing that, kept only if its
+    refined residual is below ``1e-25``, as values that are not proved. The first shape that
+    gives a proved root wins; otherwise the first with an unproved one. Not a proof when nothing is found: a
     numerical search can miss a solution.
 
     Returns ``(shape, element values in the scaled units)``: rationals when exact, else floats.
@@ -615,26 +615,26 @@ def _six_element_search(
             matching.append((form.reactive, cat.shape_text(sh), sh))
     matching.sort(key=lambda m: (m[0], m[1]))
     jobs = [(sh, list(n_scaled), list(d_scaled)) for _, _, sh in matching]
-    fallback: tuple[str, Any, tuple[Any, ...], str] | None = None
+    chosen: tuple[str, Any, tuple[Any, ...], str] | None = None
     with closing(ordered_map(_fit_six, jobs)) as fits:
         for (_, text, sh), fit in zip(matching, fits, strict=True):
             if fit is None:
                 continue
             values, how, proved = fit
             if proved:
-                fallback = (text, sh, values, how)
+                chosen = (text, sh, values, how)
                 break
-            if fallback is None:
-                fallback = (text, sh, values, how)
+            if chosen is None:
+                chosen = (text, sh, values, how)
     elapsed = time.perf_counter() - start
-    if fallback is None:
+    if chosen is None:
         steps.append(
             f"6 elements: none of the {len(matching)} networks built on a bridge that could "
             f"realise Z was fitted (numerical search, 40 starts each, {elapsed:.1f} s; not a "
             "proof)"
         )
         return None
-    text, sh, values, how = fallback
+    text, sh, values, how = chosen
     steps.append(
         f"6 elements: {len(matching)} of {len(cat.bridge_shapes())} networks built on a bridge "
         f"can realise Z; {text} fits, {how} ({elapsed:.1f} s)"
