@@ -10,9 +10,16 @@ simulation and no quadrature:
 * **Total.** With the strut's dynamic stiffness split as ``Kd(s) = b s^2 + c s + k0 + r(s)/D(s)``
   (:class:`vehicle.models.car.DynamicStiffness`), ``F = b d'' + c d' + k0 d + y_r`` and, in
   stationarity, ``E[d'' d'] = E[d d'] = 0`` (the derivative of a stationary variance is zero), so
-  ``P = E[(c v + y_r) v]``: the spring and the inerter average to nothing, as they must. The
-  covariance is read from the variances of ``v +- F / lambda``, ``F = c v + y_r`` (polarisation,
-  with ``lambda`` the size of ``F / v`` so that neither term swamps the other).
+  ``P = E[F v] = E[(c v + y_r) v]``: the spring and the inerter average to nothing, as they
+  must. ``P`` is a cross-covariance, read directly as a bilinear form of the modal solution
+  that gives the RMS (:func:`vehicle.analysis.variance._moments_modal`), with ``v = d'`` the
+  derivative of the suspension-working-space row (``C_d A x``; the deflection holds no white
+  noise). The force need not be a row of its own either: the body's equations of motion,
+  ``M_b q_b'' = -T_b^T F`` (the struts are the only forces on the body coordinates), make the
+  struts' whole forces ``F = -(T_b^T)^-1 M_b q_b''`` a combination of the acceleration rows
+  the RMS already holds (heave and pitch for the half car, ``-ms zs''`` for the quarter car).
+  So the power costs a few elementwise products over the modes and no extra output row. For
+  a layout without that structure the rows ``c v + y_r`` and ``d`` are appended instead.
 * **Elements.** Each element's across variable is ``T_e(s) v`` with ``T_e`` exact from the
   network (:func:`netsynth.branches.across_ratios`); a realisation of every ``T_e`` is appended
   to the vehicle's states, driven by ``v``, and its output variance read off the same modal
@@ -37,10 +44,9 @@ from netsynth.errors import InvalidValueError
 from netsynth.network import Network
 
 from ..models.car import StateSpaceBatch, VehicleModel
-from ..models.device import _polyval
 from ..models.params import check_speed
 from ..models.road import Road
-from .variance import _check_model, _variance_modal_threaded
+from .variance import _check_model, _Cross, _moments_modal_threaded, _variance_modal_threaded
 
 __all__ = ["ElementPower", "AxlePower", "PowerResult", "power", "harvest_split"]
 
@@ -263,33 +269,71 @@ def _velocity_rows(model: VehicleModel, size: int) -> np.ndarray:
     return rows
 
 
-def power_rows(model: VehicleModel, ss: StateSpaceBatch) -> tuple[np.ndarray, np.ndarray]:
-    """Output rows whose stationary variances give each axle's absorbed power, and the
-    polarisation scales ``lambda``: rows ``v_i + F_i / lambda_i`` and ``v_i - F_i / lambda_i``
-    with ``F_i = c_i v_i + y_i`` (module docstring), two per axle. :func:`vehicle.rms` appends
-    them to its own outputs, so the power costs no second eigen-decomposition;
-    :func:`power_from_variances` combines them."""
+def power_cross(
+    model: VehicleModel, ss: StateSpaceBatch, *, force_rows: bool = False
+) -> tuple[np.ndarray, _Cross]:
+    """What the modal solution needs for each axle's absorbed power ``E[F_i v_i]`` (W).
+
+    Returns the output rows to append to ``ss.C`` (``(n, r, states)``, ``r = 0`` when the RMS
+    rows suffice) and the :class:`~vehicle.analysis.variance._Cross` whose cross-covariances
+    are the powers, one per axle, for the outputs ``ss.C`` followed by those rows. The force is
+    ``-(T_b^T)^-1 M_b`` times the body's acceleration rows and the velocity the derivative of
+    the suspension-working-space row (module docstring); ``force_rows=True``, or a layout
+    without that structure, appends rows ``c v + y_r`` and ``d`` instead (the device's own
+    force, a check of the first route). :func:`vehicle.rms` appends the rows to its own
+    outputs, so the power costs no second eigen-decomposition.
+    """
+    weights = None if force_rows else _force_from_accelerations(model, ss)
+    n, n_out = ss.n_designs, ss.C.shape[1]
+    if weights is not None:
+        sws = {idx: r for r, (_, kind, idx) in enumerate(model.layout().outputs) if kind == "sws"}
+        right = np.array([sws[i] for i in range(weights.shape[0])])
+        return np.zeros((n, 0, ss.n_states)), _Cross(weights, right)
     slices = _device_slices(model)
-    n, size = ss.n_designs, ss.n_states
+    size = ss.n_states
     vel = _velocity_rows(model, size)
     nax = vel.shape[0]
     rows = np.zeros((n, 2 * nax, size))
-    lam = np.ones((n, nax))
+    lay = model.layout()
+    nq = lay.masses.size
     for i, (k, (a, b)) in enumerate(zip(model.stiffnesses, slices, strict=True)):
-        force = k.damping[:, None] * vel[i][None, :]
+        rows[:, i] = k.damping[:, None] * vel[i][None, :]
         if b > a:
-            force[:, a:b] += k.remainder[:, ::-1]
-        lam[:, i] = _force_scale(k)
-        rows[:, i] = vel[i] + force / lam[:, i, None]
-        rows[:, nax + i] = vel[i] - force / lam[:, i, None]
-    return rows, lam
+            rows[:, i, a:b] += k.remainder[:, ::-1]
+        rows[:, nax + i, :nq] = lay.T[i]
+    weights = np.zeros((nax, n_out + 2 * nax))
+    weights[np.arange(nax), n_out + np.arange(nax)] = 1.0
+    return rows, _Cross(weights, n_out + nax + np.arange(nax))
 
 
-def power_from_variances(model: VehicleModel, var: np.ndarray, lam: np.ndarray) -> np.ndarray:
-    """``P_i = E[F_i v_i] = lambda_i / 4 (var(v + F/lambda) - var(v - F/lambda))`` (W, designs
-    x axles) from the variances of :func:`power_rows`."""
-    nax = lam.shape[1]
-    return lam / 4.0 * (var[:, :nax] - var[:, nax : 2 * nax])
+def _force_from_accelerations(model: VehicleModel, ss: StateSpaceBatch) -> np.ndarray | None:
+    """Weights ``(axles, outputs)`` of the struts' forces ``F = -(T_b^T)^-1 M_b q_b''`` over
+    the output rows, or ``None`` when the layout does not give them (body coordinates not
+    among the acceleration outputs, tyres on a body coordinate, or as many struts as body
+    coordinates not the case).
+
+    In :meth:`vehicle.models.car.VehicleModel._core` every strut acts through ``T_i`` (its
+    spring, damper, inerter and internal states alike) and every tyre through ``U_i``, with a
+    diagonal mass matrix; so on the coordinates no tyre touches, ``m_k q_k'' = -sum_i T_ik F_i``
+    exactly, and with as many such coordinates as struts this gives ``F``.
+    """
+    lay = model.layout()
+    if tuple(ss.outputs) != tuple(name for name, _, _ in lay.outputs):
+        return None
+    acc = {idx: r for r, (_, kind, idx) in enumerate(lay.outputs) if kind == "acc"}
+    sws = {idx for _, kind, idx in lay.outputs if kind == "sws"}
+    nax = lay.T.shape[0]
+    body = [k for k in range(lay.masses.size) if not np.any(lay.U[:, k])]
+    if len(body) != nax or set(body) - set(acc) or set(range(nax)) - sws:
+        return None
+    Tb = lay.T[:, body]  # (axles, body coordinates)
+    if np.linalg.matrix_rank(Tb) < nax:
+        return None
+    L = -np.linalg.solve(Tb.T, np.diag(lay.masses[body]))  # F = L q_b''
+    weights = np.zeros((nax, len(lay.outputs)))
+    for col, k in enumerate(body):
+        weights[:, acc[k]] = L[:, col]
+    return weights
 
 
 def power_result(
@@ -301,8 +345,8 @@ def power_result(
     networks: Any = None,
     workers: int | None = None,
 ) -> PowerResult:
-    """The :class:`PowerResult` of ``totals`` (from :func:`power_from_variances`), with the
-    elements of every axle whose network is known."""
+    """The :class:`PowerResult` of ``totals`` (W, designs x axles: the cross-covariances of
+    :func:`power_cross`), with the elements of every axle whose network is known."""
     nets = _networks(model, networks)
     names = model.axle_names or ("",)
     axles: dict[str, AxlePower] = {}
@@ -322,24 +366,25 @@ class _NoStationaryShare(InvalidValueError):
 
 
 def _totals(model: VehicleModel, ss: StateSpaceBatch, workers: int | None) -> np.ndarray:
-    """Absorbed power per design and axle, W, by its own modal solution."""
-    rows, lam = power_rows(model, ss)
-    var, unstable = _variances(ss, rows, workers)
+    """Absorbed power per design and axle, W, by its own modal solution (of the rows it needs)."""
+    extra, cross = power_cross(model, ss)
+    C = np.concatenate([ss.C, extra], axis=1)
+    used = np.unique(np.concatenate([np.nonzero(np.any(cross.weights, axis=0))[0], cross.right]))
+    where = np.full(C.shape[1], -1)
+    where[used] = np.arange(used.size)
+    probe = StateSpaceBatch(
+        ss.A, ss.B, C[:, used], np.zeros((ss.n_designs, used.size, ss.B.shape[2])), ss.inputs,
+        ss.delays, tuple(f"y{k}" for k in used), ss.filter_states, ss.filter_pole,
+    )  # fmt: skip
+    _, totals, unstable = _moments_modal_threaded(
+        probe, _Cross(cross.weights[:, used], where[cross.right]), workers
+    )
     if np.any(unstable):
         bad = np.nonzero(unstable)[0][:10].tolist()
         raise InvalidValueError(
             f"the model is not asymptotically stable for design(s) {bad}: no stationary power"
         )
-    return power_from_variances(model, var, lam)
-
-
-def _force_scale(k: Any) -> np.ndarray:
-    """A typical size of ``F / v = c + r(s) / (s D(s))`` over 0.1-100 Hz, per design; only
-    rounding depends on it (polarisation balances the two rows' terms with it)."""
-    sv = 1j * 2.0 * np.pi * np.logspace(-1, 2, 13)
-    ratio = k.damping[:, None] + _polyval(k.remainder, sv) / (sv * _polyval(k.den, sv))
-    mag = np.sqrt(np.mean(np.abs(ratio) ** 2, axis=1))
-    return np.where((mag > 0) & np.isfinite(mag), mag, 1.0)
+    return totals
 
 
 def _variances(

@@ -29,10 +29,11 @@ from ..models.car import (
 from ..models.params import check_speed
 from ..models.road import Road
 from .energy import power as exact_power
-from .energy import power_from_variances, power_result, power_rows
+from .energy import power_cross, power_result
 from .variance import (
     _check_model,
     _finite_designs,
+    _moments_modal_threaded,
     _take_ss,
     _variance_frequency,
     _variance_modal_threaded,
@@ -270,8 +271,8 @@ def rms(
     power : bool
         Also the mean power each axle's device absorbs and each of its dampers and resistors
         dissipates (W; :mod:`vehicle.analysis.energy`), in the result's ``power``. With the modal
-        method the totals come from the same eigen-decomposition as the RMS (a few extra
-        output rows); elements need the device's network (kept when the model was built from
+        method the totals come from the same modal solution as the RMS (cross-covariances of
+        rows it already holds); elements need the device's network (kept when the model was built from
         one, or ``networks``).
     networks : Network or mapping axle -> Network, optional
         The device networks for per-element power (see :func:`vehicle.power`).
@@ -349,21 +350,23 @@ def _rms_and_power(
     networks: Any,
     excitation: dict[str, Any],
 ) -> RMSIndices | QuarterRMSIndices:
-    """The modal RMS with the power rows of :func:`vehicle.analysis.energy.power_rows` appended: one
-    eigen-decomposition for both."""
+    """The modal RMS and, from the same modal solution, the absorbed power: the cross-covariances
+    of :func:`vehicle.analysis.energy.power_cross` (no extra output rows for the two models;
+    the RMS values are those of the plain call)."""
 
-    rows, lam = power_rows(model, ss)
+    rows, cross = power_cross(model, ss)
     n_out = ss.C.shape[1]
-    C = np.concatenate([ss.C, rows], axis=1)
-    both = StateSpaceBatch(
-        ss.A, ss.B, C, np.zeros((ss.n_designs, C.shape[1], ss.B.shape[2])), ss.inputs,
-        ss.delays, ss.outputs + tuple(f"power{k}" for k in range(rows.shape[1])),
-        ss.filter_states, ss.filter_pole,
-    )  # fmt: skip
-    var_all, unstable = _variance_modal_threaded(both, workers)
+    both = ss
+    if rows.shape[1]:
+        C = np.concatenate([ss.C, rows], axis=1)
+        both = StateSpaceBatch(
+            ss.A, ss.B, C, np.zeros((ss.n_designs, C.shape[1], ss.B.shape[2])), ss.inputs,
+            ss.delays, ss.outputs + tuple(f"power{k}" for k in range(rows.shape[1])),
+            ss.filter_states, ss.filter_pole,
+        )  # fmt: skip
+    var_all, totals, unstable = _moments_modal_threaded(both, cross, workers)
     var = _apply_stability(var_all[:, :n_out], unstable, on_unstable)
     values = {name: np.sqrt(var[:, k]) for k, name in enumerate(model.output_names)}
-    totals = power_from_variances(model, var_all[:, n_out:], lam)
     totals[unstable] = math.inf if on_unstable != "nan" else math.nan
     watts = power_result(model, ss, totals, road, u, networks, workers)
     return _indices(model, values, excitation, u, "modal", power=watts)

@@ -16,6 +16,8 @@ noise ``w`` and delays ``d_j`` (0 for the front axle, ``(a+b)/u`` for the rear;
     the modal form of the Lyapunov/Sylvester solution and of ``E X``; one batched eigen-
     decomposition per design and no approximation. Designs whose modal sum loses more than
     about 1e-8 to cancellation (nearly defective ``A``) are recomputed by the Sylvester route.
+    The same sums give cross-covariances (bilinear instead of quadratic forms; :class:`_Cross`),
+    which :mod:`vehicle.analysis.energy` reads the absorbed power from.
 ``method="frequency"`` (independent cross-check, one design at a time)
     ``var y = (1/pi) int_0^inf |sum_j H_j(jw) exp(-jw d_j)|^2 S(w) dw`` with the wheels
     eliminated analytically (a 2 x 2 complex system per frequency,
@@ -36,6 +38,7 @@ from __future__ import annotations
 import math
 import os
 from concurrent.futures import ThreadPoolExecutor
+from dataclasses import dataclass
 from typing import Any
 
 import numpy as np
@@ -82,9 +85,36 @@ def _unstable_from_eigenvalues(lam: np.ndarray) -> np.ndarray:
     return np.max(lam.real, axis=-1) >= -1e-10 * scale
 
 
+@dataclass(frozen=True)
+class _Cross:
+    """Cross-covariances to compute with the variances: ``E[(w_k . y) (C_q A x)]`` for each k.
+
+    ``C_q A x`` is the derivative of output ``q = right[k]`` when ``C_q B = 0`` (the output holds
+    no white noise), as a strut's deflection ``d`` does: then ``C_q A x = d'``, its velocity.
+
+    Attributes
+    ----------
+    weights : ndarray (k, n_out)
+        The left factor of each covariance as a combination of the output rows.
+    right : ndarray of int (k,)
+        The output whose derivative is the right factor.
+    """
+
+    weights: np.ndarray
+    right: np.ndarray
+
+
 def _variance_modal_threaded(
     ss: StateSpaceBatch, workers: int | None
 ) -> tuple[np.ndarray, np.ndarray]:
+    var, _, unstable = _moments_modal_threaded(ss, None, workers)
+    return var, unstable
+
+
+def _moments_modal_threaded(
+    ss: StateSpaceBatch, cross: _Cross | None, workers: int | None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """:func:`_moments_modal` on chunks of the batch in threads (numpy releases the GIL)."""
     n = ss.n_designs
     if workers is None:
         workers = min(os.cpu_count() or 1, 8)
@@ -92,14 +122,15 @@ def _variance_modal_threaded(
         raise InvalidValueError(f"workers must be an integer >= 1, got {workers!r}")
     chunks = min(workers, max(1, n // _CHUNK))
     if chunks <= 1:
-        return _variance_modal(ss)
+        return _moments_modal(ss, cross)
     bounds = np.linspace(0, n, chunks + 1).astype(int)
     parts = [_take_ss(ss, slice(a, b)) for a, b in zip(bounds[:-1], bounds[1:], strict=True)]
     with ThreadPoolExecutor(max_workers=chunks) as pool:
-        results = list(pool.map(_variance_modal, parts))
+        results = list(pool.map(lambda part: _moments_modal(part, cross), parts))
     return (
         np.concatenate([r[0] for r in results]),
         np.concatenate([r[1] for r in results]),
+        np.concatenate([r[2] for r in results]),
     )
 
 
@@ -118,19 +149,52 @@ def _take_ss(ss: StateSpaceBatch, index: Any) -> StateSpaceBatch:
 
 
 def _variance_modal(ss: StateSpaceBatch) -> tuple[np.ndarray, np.ndarray]:
-    """Stationary output variances by the modal form of the Lyapunov/Sylvester solution.
+    """Stationary output variances by the modal form (:func:`_moments_modal` without cross terms)."""
+    var, _, unstable = _moments_modal(ss, None)
+    return var, unstable
+
+
+def _moments_modal(
+    ss: StateSpaceBatch, cross: _Cross | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Stationary output variances, and cross-covariances, by the modal form of the
+    Lyapunov/Sylvester solution.
 
     With ``A = V diag(lam) V^-1``, ``g_j = (C V) * (V^-1 B_j)`` (per output, per mode) and
-    ``Q[i, i'] = -1/(lam_i + conj(lam_i'))``::
+    ``Q[i, i'] = -1/(lam_i + conj(lam_i'))``, inputs ordered by delay::
 
         var = Re [ sum_j g_j Q g_j^H + 2 sum_{j<l} (g_j * exp(lam (d_l - d_j))) Q g_l^H ]
 
     (the cross term is the modal form of ``E X``), evaluated as ``sum_i a_i conj((b Q)_i)``
-    with one batched product ``g Q`` for all outputs and inputs (``Q`` is Hermitian). The trailing road-filter states form a
-    diagonal block of ``A`` with the known eigenvalue ``-pole``; their eigenvectors are found
-    by one linear solve, so the eigen-decomposition is of the vehicle part only. Designs whose
-    sum of term magnitudes exceeds the result by more than ``1e7`` (a nearly defective ``A``,
-    where rounding could reach ~1e-8) are recomputed by :func:`_variance_sylvester`.
+    with one batched product ``Y_j = g_j Q`` for all outputs and inputs (``Q`` is Hermitian).
+
+    Cross-covariances (``cross``, see :class:`_Cross`) are the bilinear forms of the same
+    modal covariance: ``E[p r] = Re [ sum_j p_j Q r_j^H + sum_{j<l} ((p_j e_jl) Q r_l^H +
+    (r_j e_jl) Q p_l^H) ]`` with ``e_jl = exp(lam (d_l - d_j))`` (the delayed covariance
+    ``E[x_j x_l^T] = expm(A tau) X_jl`` for ``d_l >= d_j`` and its transpose for the reverse
+    pair; ``shared/theory/VEHICLE.md``). For ``p = w . y`` (a combination of outputs) ``p_j Q =
+    w . Y_j`` is already formed. For ``r = C_q A x``, ``C_q A V = (C V)_q diag(lam)`` gives
+    ``r_j = lam * g_qj``, and ``conj(lam_i') Q[i, i'] = -1 - lam_i Q[i, i']`` gives
+    ``(Q r_j^H)_i = -conj(C_q B_j) - lam_i (Q g_qj^H)_i``: the derivative's product with ``Q``
+    follows from ``Y_qj`` elementwise. So a cross-covariance costs a few elementwise products
+    over the modes, and no product with ``Q``, once both outputs are among the rows (the modal
+    solution of the Lyapunov equation: Lancaster & Tismenetsky, *The Theory of Matrices*, 2nd
+    ed., 12.3).
+
+    The trailing road-filter states form a diagonal block of ``A`` with the known eigenvalue
+    ``-pole``; their eigenvectors are found by one linear solve, so the eigen-decomposition is
+    of the vehicle part only. Designs whose sum of term magnitudes exceeds a variance by more
+    than ``1e7`` (a nearly defective ``A``, where rounding could reach ~1e-8) are recomputed by
+    :func:`_variance_sylvester` (:func:`_moments_sylvester` with cross-covariances, which are
+    checked through the variances of their two factors: ``|E[p r]| <= sqrt(var p var r)``, and
+    a covariance much smaller than that bound is ill-conditioned by every route alike).
+
+    Returns
+    -------
+    var : ndarray (n, n_out)
+    cov : ndarray (n, k)
+        The cross-covariances (``k = 0`` without ``cross``).
+    unstable : ndarray of bool (n,)
     """
     A, B, C = ss.A, ss.B, ss.C
     nf = ss.filter_states
@@ -162,32 +226,99 @@ def _variance_modal(ss: StateSpaceBatch) -> tuple[np.ndarray, np.ndarray]:
         # Y_j = g_j Q, and sum_{i,i'} a_i Q[i,i'] conj(b_i') = sum_i a_i conj((b Q)_i) (Q = Q^H)
         Y = (G.reshape(n, n_in * n_out, -1) @ Q).reshape(G.shape)
         d = ss.delays[order]
+        shifts = {
+            (j, l): np.exp(lam.conj() * float(d[l] - d[j]))[:, None, :]
+            for l in range(1, n_in)
+            for j in range(l)
+        }
         acc = Y.copy()
-        for l in range(1, n_in):
-            for j in range(l):
-                acc[:, j] += 2.0 * np.exp(lam.conj() * float(d[l] - d[j]))[:, None, :] * Y[:, l]
+        for (j, l), e in shifts.items():
+            acc[:, j] += 2.0 * e * Y[:, l]
         var = -np.sum(G * acc.conj(), axis=(1, 3)).real
-        G = [G[:, j] for j in range(n_in)]
         # rounding indicator: |Q[i,i']| <= 1/(2 sqrt(a_i a_i')), a = -Re(lam) > 0
         scale = 1.0 / np.sqrt(2.0 * np.abs(lam.real))
-        bound = sum(np.sum(np.abs(g) * scale[:, None, :], axis=-1) for g in G) ** 2
-        suspect = ~(bound <= _CANCELLATION_LIMIT * np.abs(var))
+        size_g = np.sum(np.abs(G) * scale[:, None, None, :], axis=(1, 3))  # (n, n_out)
+        suspect = ~(size_g**2 <= _CANCELLATION_LIMIT * np.abs(var))
+        if cross is None:
+            cov = np.zeros((n, 0))
+        else:
+            cov, ok = _cross_modal(G, Y, lam, shifts, B[:, :, order], C, cross)
+            suspect = np.concatenate([suspect, ~ok], axis=1)
     redo = np.nonzero(np.any(suspect, axis=1) & ~unstable)[0]
     if redo.size:
-        var[redo], unstable[redo] = _variance_sylvester(_take_ss(ss, redo))
-    return var, unstable
+        if cross is None:
+            var[redo], unstable[redo] = _variance_sylvester(_take_ss(ss, redo))
+        else:
+            var[redo], cov[redo], unstable[redo] = _moments_sylvester(_take_ss(ss, redo), cross)
+    return var, cov, unstable
+
+
+def _cross_modal(
+    G: np.ndarray,
+    Y: np.ndarray,
+    lam: np.ndarray,
+    shifts: dict[tuple[int, int], np.ndarray],
+    B: np.ndarray,
+    C: np.ndarray,
+    cross: _Cross,
+) -> tuple[np.ndarray, np.ndarray]:
+    """The cross-covariances of :func:`_moments_modal`, and whether the modal sums of both
+    factors' variances pass the rounding indicator.
+
+    ``G`` and ``Y`` are ``(n, inputs, outputs, modes)`` with the inputs in delay order (as ``B``
+    here); ``shifts[j, l]`` is ``conj(exp(lam (d_l - d_j)))``.
+    """
+    w = np.asarray(cross.weights, dtype=float)
+    q = np.asarray(cross.right, dtype=int)
+    # left: p_j = w . g_j and p_j Q = w . Y_j; right: r_j = lam g_qj and the conjugate of
+    # (r_j Q) is conj(C_q B_j) - lam conj(Y_qj) (the code's Q is -Q of the docstring)
+    Gp = np.einsum("ko,njom->njkm", w, G)
+    Yp = np.einsum("ko,njom->njkm", w, Y)
+    Gr = lam[:, None, None, :] * G[:, :, q]
+    s = np.einsum("nkx,nxj->njk", C[:, q], B)  # C_q B_j, exactly (0 for a deflection)
+    Yr = s[..., None] - lam.conj()[:, None, None, :] * Y[:, :, q]
+    first = Yr.copy()  # sum_l>=j e_jl (r_l Q): the pairs with p at the earlier input
+    second = np.zeros_like(Yp)  # sum_l>j e_jl (p_l Q): the pairs with r at the earlier input
+    for (j, l), e in shifts.items():
+        first[:, j] += e * Yr[:, l]
+        second[:, j] += e * Yp[:, l]
+    cov = -np.sum(Gp * first.conj() + Gr * second.conj(), axis=(1, 3)).real
+    # the rounding indicator of each factor's own variance (as for the output rows): a
+    # cross-covariance much smaller than sqrt(var p var r) is ill-conditioned by any route, and
+    # only a modal sum that loses accuracy on p or r is worth redoing by the Sylvester route
+    ok = np.ones(cov.shape, dtype=bool)
+    scale = 1.0 / np.sqrt(2.0 * np.abs(lam.real))[:, None, None, :]
+    for g, y in ((Gp, Yp), (Gr, Yr)):
+        both = y.copy()
+        for (j, l), e in shifts.items():
+            both[:, j] += 2.0 * e * y[:, l]
+        var = -np.sum(g * both.conj(), axis=(1, 3)).real
+        ok &= np.sum(np.abs(g) * scale, axis=(1, 3)) ** 2 <= _CANCELLATION_LIMIT * np.abs(var)
+    return cov, ok
 
 
 def _variance_sylvester(ss: StateSpaceBatch) -> tuple[np.ndarray, np.ndarray]:
     """Stationary output variances: Lyapunov equations plus the delayed cross-covariance."""
+    var, _, unstable = _moments_sylvester(ss, None)
+    return var, unstable
+
+
+def _moments_sylvester(
+    ss: StateSpaceBatch, cross: _Cross | None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Variances and the cross-covariances of ``cross`` from the state covariance ``P``
+    (``shared/theory/VEHICLE.md``): ``diag(C P C^T)`` and ``(w C) P (C_q A)^T``."""
     from scipy.linalg import expm, solve_continuous_lyapunov, solve_sylvester
 
     n = ss.n_designs
     var = np.zeros((n, ss.C.shape[1]))
+    k = 0 if cross is None else len(cross.right)
+    cov = np.zeros((n, k))
     unstable = _unstable(ss.A)
     for i in range(n):
         if unstable[i]:
             var[i] = math.nan
+            cov[i] = math.nan
             continue
         A, B, C = ss.A[i], ss.B[i], ss.C[i]
         P = np.zeros_like(A)
@@ -204,7 +335,11 @@ def _variance_sylvester(ss: StateSpaceBatch) -> tuple[np.ndarray, np.ndarray]:
                 EX = expm(A * tau) @ X
                 P += EX + EX.T
         var[i] = np.einsum("ij,jk,ik->i", C, P, C)
-    return var, unstable
+        if cross is not None:
+            left = np.asarray(cross.weights, dtype=float) @ C
+            right = C[np.asarray(cross.right, dtype=int)] @ A
+            cov[i] = np.einsum("ij,jk,ik->i", left, P, right)
+    return var, cov, unstable
 
 
 def _gauss_panels(edges: np.ndarray, order: int) -> tuple[np.ndarray, np.ndarray]:
