@@ -270,30 +270,31 @@ def _cross_modal(
     """
     w = np.asarray(cross.weights, dtype=float)
     q = np.asarray(cross.right, dtype=int)
+    cols = np.nonzero(np.any(w, axis=0))[0]  # the outputs the left factors combine
     # left: p_j = w . g_j and p_j Q = w . Y_j; right: r_j = lam g_qj and the conjugate of
     # (r_j Q) is conj(C_q B_j) - lam conj(Y_qj) (the code's Q is -Q of the docstring)
-    Gp = np.einsum("ko,njom->njkm", w, G)
-    Yp = np.einsum("ko,njom->njkm", w, Y)
-    Gr = lam[:, None, None, :] * G[:, :, q]
-    s = np.einsum("nkx,nxj->njk", C[:, q], B)  # C_q B_j, exactly (0 for a deflection)
-    Yr = s[..., None] - lam.conj()[:, None, None, :] * Y[:, :, q]
-    first = Yr.copy()  # sum_l>=j e_jl (r_l Q): the pairs with p at the earlier input
-    second = np.zeros_like(Yp)  # sum_l>j e_jl (p_l Q): the pairs with r at the earlier input
+    s = np.swapaxes(C[:, q] @ B, 1, 2)  # C_q B_j, exactly (0 for a deflection)
+    gp, yp = w[:, cols] @ G[:, :, cols], w[:, cols] @ Y[:, :, cols]
+    gr = lam[:, None, None, :] * G[:, :, q]
+    yr = s[..., None] - lam.conj()[:, None, None, :] * Y[:, :, q]
+    later_p, later_r = np.zeros_like(yp), np.zeros_like(yr)  # sum_{l>j} e_jl (. Q)_l at j
     for (j, l), e in shifts.items():
-        first[:, j] += e * Yr[:, l]
-        second[:, j] += e * Yp[:, l]
-    cov = -np.sum(Gp * first.conj() + Gr * second.conj(), axis=(1, 3)).real
+        later_p[:, j] += e * yp[:, l]
+        later_r[:, j] += e * yr[:, l]
+    # p at the earlier input (or the same one) pairs with r_l Q, r at the earlier with p_l Q
+    cov = -(
+        np.einsum("njkm,njkm->nk", gp, (yr + later_r).conj())
+        + np.einsum("njkm,njkm->nk", gr, later_p.conj())
+    ).real
     # the rounding indicator of each factor's own variance (as for the output rows): a
     # cross-covariance much smaller than sqrt(var p var r) is ill-conditioned by any route, and
     # only a modal sum that loses accuracy on p or r is worth redoing by the Sylvester route
+    scale = 1.0 / np.sqrt(2.0 * np.abs(lam.real))
     ok = np.ones(cov.shape, dtype=bool)
-    scale = 1.0 / np.sqrt(2.0 * np.abs(lam.real))[:, None, None, :]
-    for g, y in ((Gp, Yp), (Gr, Yr)):
-        both = y.copy()
-        for (j, l), e in shifts.items():
-            both[:, j] += 2.0 * e * y[:, l]
-        var = -np.sum(g * both.conj(), axis=(1, 3)).real
-        ok &= np.sum(np.abs(g) * scale, axis=(1, 3)) ** 2 <= _CANCELLATION_LIMIT * np.abs(var)
+    for g, y, later in ((gp, yp, later_p), (gr, yr, later_r)):
+        var = -np.einsum("njkm,njkm->nk", g, (y + 2.0 * later).conj()).real
+        size = np.einsum("njkm,nm->nk", np.abs(g), scale)
+        ok &= size**2 <= _CANCELLATION_LIMIT * np.abs(var)
     return cov, ok
 
 
