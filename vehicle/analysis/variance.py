@@ -242,7 +242,7 @@ def _moments_modal(
         if cross is None:
             cov = np.zeros((n, 0))
         else:
-            cov, ok = _cross_modal(G, Y, lam, shifts, B[:, :, order], C, cross)
+            cov, ok = _cross_modal(G, Y, acc, size_g, lam, shifts, B[:, :, order], C, cross)
             suspect = np.concatenate([suspect, ~ok], axis=1)
     redo = np.nonzero(np.any(suspect, axis=1) & ~unstable)[0]
     if redo.size:
@@ -256,6 +256,8 @@ def _moments_modal(
 def _cross_modal(
     G: np.ndarray,
     Y: np.ndarray,
+    acc: np.ndarray,
+    size_g: np.ndarray,
     lam: np.ndarray,
     shifts: dict[tuple[int, int], np.ndarray],
     B: np.ndarray,
@@ -265,36 +267,61 @@ def _cross_modal(
     """The cross-covariances of :func:`_moments_modal`, and whether the modal sums of both
     factors' variances pass the rounding indicator.
 
-    ``G`` and ``Y`` are ``(n, inputs, outputs, modes)`` with the inputs in delay order (as ``B``
-    here); ``shifts[j, l]`` is ``conj(exp(lam (d_l - d_j)))``.
+    ``G``, ``Y`` and ``acc`` (``Y_j + 2 sum_{l>j} e_jl Y_l``) are ``(n, inputs, outputs,
+    modes)`` with the inputs in delay order (as ``B`` here), ``size_g`` the rows' sums of term
+    magnitudes; ``shifts[j, l]`` is ``conj(e_jl)``. With ``E_j = sum_{l>j} e_jl Y_l`` and the code's
+    ``Q`` (``-Q`` of :func:`_moments_modal`), ``E[(w . y) r_q] = -Re sum_c w_c sum_j sum_i
+    [g_cj conj(S_qj) + lam (g_qj conj(E_cj) - g_cj conj(Y_qj + E_qj))]`` with ``S_qj = s_qj +
+    sum_{l>j} e_jl s_ql``, ``s = C_q B`` (zero for a deflection): only the rows that ``w`` and
+    ``q`` name are touched, and every sum is a real dot product.
     """
     w = np.asarray(cross.weights, dtype=float)
     q = np.asarray(cross.right, dtype=int)
     cols = np.nonzero(np.any(w, axis=0))[0]  # the outputs the left factors combine
-    # left: p_j = w . g_j and p_j Q = w . Y_j; right: r_j = lam g_qj and the conjugate of
-    # (r_j Q) is conj(C_q B_j) - lam conj(Y_qj) (the code's Q is -Q of the docstring)
-    s = np.swapaxes(C[:, q] @ B, 1, 2)  # C_q B_j, exactly (0 for a deflection)
-    gp, yp = w[:, cols] @ G[:, :, cols], w[:, cols] @ Y[:, :, cols]
-    gr = lam[:, None, None, :] * G[:, :, q]
-    yr = s[..., None] - lam.conj()[:, None, None, :] * Y[:, :, q]
-    later_p, later_r = np.zeros_like(yp), np.zeros_like(yr)  # sum_{l>j} e_jl (. Q)_l at j
-    for (j, l), e in shifts.items():
-        later_p[:, j] += e * yp[:, l]
-        later_r[:, j] += e * yr[:, l]
-    # p at the earlier input (or the same one) pairs with r_l Q, r at the earlier with p_l Q
-    cov = -(
-        np.einsum("njkm,njkm->nk", gp, (yr + later_r).conj())
-        + np.einsum("njkm,njkm->nk", gr, later_p.conj())
-    ).real
+    wc = w[:, cols]
+
+    def later(y: np.ndarray) -> np.ndarray:
+        out = np.zeros_like(y)  # sum_{l>j} e_jl y_l at the earlier input j
+        for (j, l), e in shifts.items():
+            out[:, j] += e * y[:, l]
+        return out
+
+    def re_dot(spec: str, a: np.ndarray, b: np.ndarray) -> np.ndarray:
+        """``Re sum a conj(b)`` over inputs and modes: a real dot product of the (re, im) pairs."""
+        return np.einsum(spec, a.view(np.float64), b.view(np.float64))
+
+    gc, gq = G[:, :, cols], G[:, :, q]
+    ec, yq = later(Y[:, :, cols]), Y[:, :, q]
+    lam4 = lam[:, None, None, :]
+    lgq = lam4 * gq
+    # X[n, c, k] = Re sum lam (g_q conj(E_c) - g_c conj(Y_q + E_q)) for q = right[k]
+    X = re_dot("njkx,njcx->nck", lgq, ec) - re_dot("njcx,njkx->nck", lam4 * gc, yq + later(yq))
+    var_r = re_dot("njkx,njkx->nk", lam4 * lgq, acc[:, :, q])
+    s = np.swapaxes(C[:, q] @ B, 1, 2)  # (n, inputs, k): C_q B_j, exactly
+    if np.any(s):  # outputs whose derivative holds white noise (or a rounding-level share)
+        # S_qj is constant over the modes but for its shifted terms: sum over the modes first
+        gsum, lsum = np.sum(gc, axis=3), np.sum(lgq, axis=3)  # (n, inputs, c), (n, inputs, k)
+        Xs = np.einsum("njc,njk->nck", gsum, s.conj())
+        vs = np.einsum("njk,njk->nk", lsum, s.conj())
+        for (j, l), e in shifts.items():
+            e = e[:, 0, :]  # (n, modes): conj(e_jl)
+            Xs += np.einsum("ncm,nm,nk->nck", gc[:, j], e.conj(), s[:, l].conj())
+            vs += 2.0 * np.einsum("nkm,nm,nk->nk", lgq[:, j], e.conj(), s[:, l].conj())
+        X += Xs.real
+        var_r -= vs.real
+    cov = -np.einsum("kc,nck->nk", wc, X)
     # the rounding indicator of each factor's own variance (as for the output rows): a
     # cross-covariance much smaller than sqrt(var p var r) is ill-conditioned by any route, and
-    # only a modal sum that loses accuracy on p or r is worth redoing by the Sylvester route
-    scale = 1.0 / np.sqrt(2.0 * np.abs(lam.real))
-    ok = np.ones(cov.shape, dtype=bool)
-    for g, y, later in ((gp, yp, later_p), (gr, yr, later_r)):
-        var = -np.einsum("njkm,njkm->nk", g, (y + 2.0 * later).conj()).real
-        size = np.einsum("njkm,nm->nk", np.abs(g), scale)
-        ok &= size**2 <= _CANCELLATION_LIMIT * np.abs(var)
+    # only a modal sum that loses accuracy on p or r is worth redoing by the Sylvester route;
+    # the left factor's term sizes are bounded by those of its rows
+    cov_c = -re_dot("njcx,njdx->ncd", gc, acc[:, :, cols])
+    var_p = np.einsum("kc,ncd,kd->nk", wc, cov_c, wc)
+    size_p = size_g[:, cols] @ np.abs(wc).T
+    weight = np.abs(lam) / np.sqrt(2.0 * np.abs(lam.real))
+    size_r = np.einsum("njkm,nm->nk", np.abs(gq), weight)
+    ok = (size_p**2 <= _CANCELLATION_LIMIT * np.abs(var_p)) & (
+        size_r**2 <= _CANCELLATION_LIMIT * np.abs(var_r)
+    )
     return cov, ok
 
 
