@@ -7,8 +7,9 @@ Run ``python benchmarks/bench_power.py --json``: one JSON line with
     per topology, coefficient evaluation and model assembly timed too): the baseline, measured
     in this run.
 ``designs_per_s_with_power``
-    The same with ``power=True``: the absorbed power of both axles from the same modal solution
-    (six more output rows).
+    The same with ``power=True``: the absorbed power of both axles from the same modal solution,
+    as cross-covariances of rows the RMS already holds (no extra output rows:
+    :func:`vehicle.analysis.energy.power_cross`).
 ``ratio``
     ``designs_per_s / designs_per_s_with_power``, the cost of ``rms(..., power=True)`` over the
     plain RMS in the same run (the target is at most 1.2).
@@ -17,6 +18,9 @@ Run ``python benchmarks/bench_power.py --json``: one JSON line with
 ``ratio_spread``
     The smallest and largest ratio of the paired repeats (each pair: plain then with power, so
     that load on the machine falls on both alike); the reported ratio is of the best times.
+``ratio_cpu``, ``designs_per_cpu_s``, ``designs_per_cpu_s_with_power``
+    The same from this process's CPU time (all threads; best of the repeats): less sensitive
+    to other load on a shared machine than the wall-clock figures.
 ``max_rel_diff_power``
     Largest relative difference between ``rms(..., power=True)``'s totals and
     :func:`vehicle.power` computed on its own, on a sample of the designs.
@@ -57,21 +61,24 @@ def main() -> None:
         num, den = compiled.coefficients(_values(compiled.params, args.designs, rng))
         cars.append(half_car(AdmittanceBatch(num, den, label=name)))
 
-    def timed(with_power: bool) -> tuple[float, list]:
-        best, out = np.inf, []
+    def timed(with_power: bool) -> tuple[float, float, list]:
+        best, best_cpu, out = np.inf, np.inf, []
         for _ in range(max(1, args.repeats)):
-            t0 = time.perf_counter()
+            t0, c0 = time.perf_counter(), time.process_time()
             out = [rms(car, road, 20.0, power=with_power) for car in cars]
             best = min(best, time.perf_counter() - t0)
-        return best, out
+            best_cpu = min(best_cpu, time.process_time() - c0)
+        return best, best_cpu, out
 
     timed(True)  # warm-up
     # alternate the two so that load on the machine falls on both alike
     plain_s, power_s, ratios, results = np.inf, np.inf, [], []
+    plain_cpu, power_cpu = np.inf, np.inf
     for _ in range(3):
-        p, _ = timed(False)
-        w, results = timed(True)
+        p, pc, _ = timed(False)
+        w, wc, results = timed(True)
         plain_s, power_s = min(plain_s, p), min(power_s, w)
+        plain_cpu, power_cpu = min(plain_cpu, pc), min(power_cpu, wc)
         ratios.append(w / p)
     total = sum(car.n_designs for car in cars)
     max_diff = 0.0
@@ -89,6 +96,9 @@ def main() -> None:
         "ratio": power_s / plain_s,
         "overhead": power_s / plain_s - 1.0,
         "ratio_spread": [min(ratios), max(ratios)],
+        "designs_per_cpu_s": total / plain_cpu,
+        "designs_per_cpu_s_with_power": total / power_cpu,
+        "ratio_cpu": power_cpu / plain_cpu,
         "max_rel_diff_power": max_diff,
         "load_average_1min": os.getloadavg()[0],
         "cpus": os.cpu_count(),

@@ -4,8 +4,8 @@ On a stationary random road the mean power a strut's device absorbs is ``P = E[F
 its force and ``v = d'`` the strut's deflection velocity; the mean power an element dissipates
 is ``p_e = G_e E[v_e^2]`` (``G_e = c`` for a damper, ``1/R`` for a resistor, ``v_e`` its across
 variable: velocity, or voltage behind the motor's transformer). Both come from the same exact
-stationary covariance as the RMS indices (:mod:`vehicle.analysis.response`, ``method="modal"``), with no
-simulation and no quadrature:
+stationary covariance as the RMS indices (:mod:`vehicle.analysis.variance`, ``method="modal"``),
+with no simulation and no quadrature:
 
 * **Total.** With the strut's dynamic stiffness split as ``Kd(s) = b s^2 + c s + k0 + r(s)/D(s)``
   (:class:`vehicle.models.car.DynamicStiffness`), ``F = b d'' + c d' + k0 d + y_r`` and, in
@@ -20,6 +20,10 @@ simulation and no quadrature:
   the RMS already holds (heave and pitch for the half car, ``-ms zs''`` for the quarter car).
   So the power costs a few elementwise products over the modes and no extra output row. For
   a layout without that structure the rows ``c v + y_r`` and ``d`` are appended instead.
+  Rounding: a covariance taken from variances each within a relative ``beta`` is within
+  ``beta sqrt(var F var v)``; with the whole force that scale includes the spring's and the
+  inerter's reactive shares, which cancel in ``P`` exactly (tested against scipy's Lyapunov
+  and Sylvester solutions and against the route through ``c v + y_r``).
 * **Elements.** Each element's across variable is ``T_e(s) v`` with ``T_e`` exact from the
   network (:func:`netsynth.branches.across_ratios`); a realisation of every ``T_e`` is appended
   to the vehicle's states, driven by ``v``, and its output variance read off the same modal
