@@ -297,25 +297,30 @@ def _cross_modal(
     # X[n, c, k] = Re sum lam (g_q conj(E_c) - g_c conj(Y_q + E_q)) for q = right[k]
     X = re_dot("njkx,njcx->nck", lgq, ec) - re_dot("njcx,njkx->nck", lam4 * gc, yq + later(yq))
     var_r = re_dot("njkx,njkx->nk", lam4 * lgq, acc[:, :, q])
-    s = np.swapaxes(C[:, q] @ B, 1, 2)  # (n, inputs, k): C_q B_j, exactly
-    if np.any(s):  # outputs whose derivative holds white noise (or a rounding-level share)
+    # C_q B_j (n, inputs, k), zero where it is within its own rounding, n u |C_q| |B_j|
+    # (Higham, Accuracy and Stability of Numerical Algorithms, 2nd ed., 3.1): a deflection's
+    # T S = 0 comes out as ~1e-17
+    s = np.swapaxes(C[:, q] @ B, 1, 2)
+    noise = np.swapaxes(np.abs(C[:, q]) @ np.abs(B), 1, 2) * (C.shape[2] * np.finfo(float).eps)
+    s = np.where(np.abs(s) <= noise, 0.0, s)
+    if np.any(s):  # outputs whose derivative holds white noise
         # S_qj is constant over the modes but for its shifted terms: sum over the modes first
         gsum, lsum = np.sum(gc, axis=3), np.sum(lgq, axis=3)  # (n, inputs, c), (n, inputs, k)
         Xs = np.einsum("njc,njk->nck", gsum, s.conj())
         vs = np.einsum("njk,njk->nk", lsum, s.conj())
         for (j, l), e in shifts.items():
             e = e[:, 0, :]  # (n, modes): conj(e_jl)
-            Xs += np.einsum("ncm,nm,nk->nck", gc[:, j], e.conj(), s[:, l].conj())
-            vs += 2.0 * np.einsum("nkm,nm,nk->nk", lgq[:, j], e.conj(), s[:, l].conj())
+            Xs += np.sum(gc[:, j] * e.conj()[:, None, :], axis=2)[:, :, None] * s[:, None, l].conj()
+            vs += 2.0 * np.sum(lgq[:, j] * e.conj()[:, None, :], axis=2) * s[:, l].conj()
         X += Xs.real
         var_r -= vs.real
-    cov = -np.einsum("kc,nck->nk", wc, X)
+    cov = -np.sum(wc.T * X, axis=1)
     # the rounding indicator of each factor's own variance (as for the output rows): a
     # cross-covariance much smaller than sqrt(var p var r) is ill-conditioned by any route, and
     # only a modal sum that loses accuracy on p or r is worth redoing by the Sylvester route;
     # the left factor's term sizes are bounded by those of its rows
     cov_c = -re_dot("njcx,njdx->ncd", gc, acc[:, :, cols])
-    var_p = np.einsum("kc,ncd,kd->nk", wc, cov_c, wc)
+    var_p = np.sum(wc.T * (cov_c @ wc.T), axis=1)
     size_p = size_g[:, cols] @ np.abs(wc).T
     weight = np.abs(lam) / np.sqrt(2.0 * np.abs(lam.real))
     size_r = np.einsum("njkm,nm->nk", np.abs(gq), weight)
