@@ -446,7 +446,10 @@ def test_six_element_search_proves_seven_elements_are_needed() -> None:
     res = series_parallel(z)
     net = res.network
     assert (net.element_count, net.reactive_count) == (7, 4)
-    assert any(step.startswith("6 elements eliminated") for step in res.steps)
+    six = next(step for step in res.steps if step.startswith("6 elements eliminated"))
+    # 200 of the 360 candidate shapes never share a root of P and Q at positive values (the
+    # degree-drop data, tests/test_degree_drops.py); the other 160 are fitted exactly
+    assert "200 of them are excluded without a fit" in six and "160 fitted" in six
     assert any("seven is the fewest elements" in step for step in res.steps)
     # (C1 | R1) + (L1 | (R2 + (C2 | (L2 + R3)))): R1 = Z(0) = 1/2 and R2 = Z(inf) = 7/4
     resistors = [e.exact_value for e in net.elements() if e.kind == "resistor"]

@@ -641,18 +641,26 @@ def six_element_candidates(num: Sequence[Any], den: Sequence[Any]) -> list[tuple
     """The six-element shapes built on a bridge that can realise the biquadratic ``num/den``
     (coefficients highest power first): those with a resistor, an inductor and a capacitor (RL
     and RC impedances are regular), the target's behaviour at 0 and infinity and degree at least
-    2, as ``(reactive count, text, shape)`` in search order (fewest reactive elements first)."""
+    the target's, less those whose degree cannot fall to the target's at positive element values
+    (:mod:`netsynth.synthesis.catalogue._degree_drops`), as ``(reactive count, text, shape)`` in
+    search order (fewest reactive elements first)."""
     from . import _sp_catalogue as cat
+    from .catalogue._degree_drops import cannot_reach
 
-    target = _orders(sympy.Poly(list(num), s), sympy.Poly(list(den), s))
+    n_poly, d_poly = sympy.Poly(list(num), s), sympy.Poly(list(den), s)
+    target = _orders(n_poly, d_poly)
+    target_degree = max(int(n_poly.degree()), int(d_poly.degree()))
     matching = []
     for sh in cat.bridge_shapes():
         kinds = cat.leaf_kinds(sh)
         if not {"R", "L", "C"} <= set(kinds):
             continue
         at_zero, at_infinity, degree = cat.shape_orders(sh)  # no polynomial is built
-        if (at_zero, at_infinity) == target and degree >= 2:
-            matching.append((len(kinds) - kinds.count("R"), cat.shape_text(sh), sh))
+        if (at_zero, at_infinity) != target or degree < target_degree:
+            continue
+        if cannot_reach(sh, target_degree):  # offline proof: its degree never falls that low
+            continue
+        matching.append((len(kinds) - kinds.count("R"), cat.shape_text(sh), sh))
     matching.sort(key=lambda m: (m[0], m[1]))
     return matching
 

@@ -122,16 +122,27 @@ def _six_element_scan(
     Excluded without fitting, by theorems: shapes with at most two reactive elements (they
     realise only regular biquadratics, Jiang & Smith 2011), shapes whose reactive elements are
     all inductors or all capacitors (an RL or RC impedance has ``Re Z(jw)`` monotone in ``w``
-    (Foster's partial fractions), so it is regular), and shapes whose behaviour at ``s = 0`` and
-    ``s = inf`` or whose degree cannot match. Every other shape is decided by
+    (Foster's partial fractions), so it is regular), shapes whose behaviour at ``s = 0`` and
+    ``s = inf`` or whose degree cannot match, and shapes whose degree cannot fall to the
+    target's at any positive element values (:mod:`netsynth.synthesis.catalogue._degree_drops`,
+    offline data with its proof). Every other shape is decided by
     :func:`netsynth.synthesis._sp_catalogue.fit_shape`. Returns the first ``(shape, fit)`` that
     realises ``Z`` (fewest reactive elements first) and the shapes left undecided."""
     import time
     from contextlib import closing
 
+    from ..catalogue._degree_drops import PROOF, cannot_reach
+
     order0, orderinf = _orders(num, den)
     n_list, d_list = list(num.all_coeffs()), list(den.all_coeffs())
-    total, matching = _candidate_shapes(6, num, den, _six_element_kinds)
+    total, candidates = _candidate_shapes(6, num, den, _six_element_kinds)
+    degree = max(int(num.degree()), int(den.degree()))
+    matching = [m for m in candidates if not cannot_reach(m[2], degree)]
+    proved = (
+        f"; {len(candidates) - len(matching)} of them are excluded without a fit: {PROOF}"
+        if len(matching) < len(candidates)
+        else ""
+    )
     start = time.perf_counter()
     undecided: list[str] = []
     # the fits run in worker processes where possible, each building the symbolic impedances
@@ -143,18 +154,18 @@ def _six_element_scan(
         for (_, text, sh), fit in zip(matching, fits, strict=True):
             if fit.values is not None:
                 steps.append(
-                    f"6 elements: {len(matching)} of {total} irreducible shapes can realise "
-                    f"a non-regular biquadratic; {text} fits ({fit.reason})"
+                    f"6 elements: {len(candidates)} of {total} irreducible shapes can realise "
+                    f"a non-regular biquadratic{proved}; {text} fits ({fit.reason})"
                 )
                 return (sh, fit), undecided
             if not fit.decided:
                 undecided.append(text)
     steps.append(
         f"6 elements eliminated: of {total} irreducible six-element shapes, "
-        f"{len(matching)} have {_behaviour(order0, orderinf)}, a resistor and three or more "
+        f"{len(candidates)} have {_behaviour(order0, orderinf)}, a resistor and three or more "
         "reactive elements of both kinds (two reactive elements realise only regular "
         "biquadratics, Jiang & Smith 2011; with one kind the impedance is RL or RC, whose "
-        "Re Z(jw) is monotone, so regular); "
+        f"Re Z(jw) is monotone, so regular){proved}; {len(matching)} fitted: "
         + (
             f"none fits, each decided exactly ({time.perf_counter() - start:.1f} s)"
             if not undecided
