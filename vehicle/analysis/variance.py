@@ -148,12 +148,6 @@ def _take_ss(ss: StateSpaceBatch, index: Any) -> StateSpaceBatch:
     )
 
 
-def _variance_modal(ss: StateSpaceBatch) -> tuple[np.ndarray, np.ndarray]:
-    """Stationary output variances by the modal form (:func:`_moments_modal` without cross terms)."""
-    var, _, unstable = _moments_modal(ss, None)
-    return var, unstable
-
-
 def _moments_modal(
     ss: StateSpaceBatch, cross: _Cross | None = None
 ) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
