@@ -171,9 +171,11 @@ def _moments_modal(
     ``r_j = lam * g_qj``, and ``conj(lam_i') Q[i, i'] = -1 - lam_i Q[i, i']`` gives
     ``(Q r_j^H)_i = -conj(C_q B_j) - lam_i (Q g_qj^H)_i``: the derivative's product with ``Q``
     follows from ``Y_qj`` elementwise. So a cross-covariance costs a few elementwise products
-    over the modes, and no product with ``Q``, once both outputs are among the rows (the modal
-    solution of the Lyapunov equation: Lancaster & Tismenetsky, *The Theory of Matrices*, 2nd
-    ed., 12.3).
+    over the modes, and no product with ``Q``, once both outputs are among the rows (the
+    Sylvester/Lyapunov equation solved by diagonalisation: A. C. Antoulas, *Approximation of
+    Large-Scale Dynamical Systems*, SIAM 2005, ch. 6; derived for this model in
+    ``shared/theory/VEHICLE.md`` and checked against scipy's solvers in
+    ``tests/test_vehicle_power_cross.py``).
 
     The trailing road-filter states form a diagonal block of ``A`` with the known eigenvalue
     ``-pole``; their eigenvectors are found by one linear solve, so the eigen-decomposition is
