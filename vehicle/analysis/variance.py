@@ -173,8 +173,8 @@ def _moments_modal(
     follows from ``Y_qj`` elementwise. So a cross-covariance costs a few elementwise products
     over the modes, and no product with ``Q``, once both outputs are among the rows (the
     Sylvester/Lyapunov equation solved by diagonalisation: A. C. Antoulas, *Approximation of
-    Large-Scale Dynamical Systems*, SIAM 2005, ch. 6; derived for this model in
-    ``shared/theory/VEHICLE.md`` and checked against scipy's solvers in
+    Large-Scale Dynamical Systems*, SIAM 2005, ch. 6; the delayed covariance as in
+    ``shared/theory/VEHICLE.md``; checked against scipy's solvers in
     ``tests/test_vehicle_power_cross.py``).
 
     The trailing road-filter states form a diagonal block of ``A`` with the known eigenvalue
