@@ -1,4 +1,5 @@
-"""``auto``'s first step: the answer from the catalogue of networks with at most five elements.
+"""``auto``'s first step: the answer from the catalogue of networks with at most five elements
+(biquadratics: :func:`catalogue_answer`; bicubics: :func:`bicubic_answer`).
 
 Below :mod:`netsynth.synthesis.core` (whose ``auto`` asks it first), above the registry
 (:mod:`netsynth.synthesis.registry`, whose runner it calls) and the realisation type.
@@ -6,6 +7,7 @@ Below :mod:`netsynth.synthesis.core` (whose ``auto`` asks it first), above the r
 
 from __future__ import annotations
 
+import dataclasses
 from collections.abc import Sequence
 
 from ..rational import Immittance
@@ -14,7 +16,15 @@ from ._checks import _pr_report
 from ._results import Realisation
 from .registry import BASE_METHODS, run_method
 
-__all__ = ["catalogue_answer"]
+__all__ = ["catalogue_answer", "bicubic_answer", "with_note"]
+
+_Answer = tuple[
+    str,
+    Realisation,
+    tuple[tuple[str, int, int, int], ...],
+    tuple[tuple[str, str], ...],
+    tuple[str, ...],
+]
 
 
 def catalogue_answer(
@@ -63,3 +73,49 @@ def catalogue_answer(
     )
     rejected = tuple((n, why) for n in pool if n != name)
     return name, real, ((name, hit.elements, hit.reactive, 0),), rejected, ()
+
+
+def bicubic_answer(z: Immittance, pool: Sequence[str]) -> tuple[_Answer | None, str | None]:
+    """``auto``'s answer for an exact bicubic impedance from
+    :func:`netsynth.synthesis.catalogue._bicubic.decide_bicubic`, which decides every R, L, C
+    network of at most five elements (series-parallel ones when ``"series-parallel"`` is in
+    ``pool``, five-element bridges when ``"bridge"`` is).
+
+    Returns ``(answer, note)``. ``answer`` is ``auto``'s result when a network of at most five
+    elements realises ``z`` and every network of a better rank (fewer elements, then fewer
+    reactive elements) was proved not to: no other method can beat it in ``auto``'s ranking
+    (no transformers, fewest elements, fewest reactive elements), so none runs. Otherwise
+    ``answer`` is None and ``note`` says what was decided (for the steps of the result the other
+    methods give: a proof that six or more elements are needed, or what was left undecided);
+    both are None when ``z`` is not an exact bicubic or the pool has neither class.
+    """
+    sp, br = "series-parallel" in pool, "bridge" in pool
+    if not (sp or br) or not z.is_exact or z.degree != 3:
+        return None, None
+    from .catalogue._bicubic import decide_bicubic
+
+    try:
+        decision = decide_bicubic(z, series_parallel=sp, bridges=br)
+    except TimeBudgetExceeded:
+        return None, None  # the methods below return what the budget allows
+    if decision is None:
+        return None, None
+    hit = decision.candidate
+    if hit is None or not decision.decided:
+        return None, decision.summary
+    name = "bridge" if hit.bridge else "series-parallel"
+    net = decision.network()
+    real = Realisation(net, (decision.summary, f"network: {net}"))
+    why = (
+        f"skipped: the bicubic catalogue's {hit.elements}-element network ({hit.reactive} "
+        "reactive, no transformer) has the fewest elements of any R, L, C network"
+    )
+    rejected = tuple((n, why) for n in pool if n != name)
+    return (name, real, ((name, hit.elements, hit.reactive, 0),), rejected, ()), None
+
+
+def with_note(real: Realisation, note: str | None) -> Realisation:
+    """``real`` with ``note`` (what :func:`bicubic_answer` decided) as its first step."""
+    if note is None:
+        return real
+    return dataclasses.replace(real, steps=(note, *real.steps))

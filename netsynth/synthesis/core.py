@@ -43,7 +43,7 @@ from ._results import (
     motor_element_records,
     transformer_count,
 )
-from .auto_catalogue import catalogue_answer
+from .auto_catalogue import bicubic_answer, catalogue_answer, with_note
 from .registry import BASE_METHODS, MethodSpec, run_method
 
 if TYPE_CHECKING:  # pragma: no cover
@@ -320,7 +320,8 @@ def _auto(
     """``auto``: every method on ``z``, the best result (see :func:`synthesize`).
 
     First the catalogue of networks with at most five elements
-    (:func:`netsynth.synthesis.auto_catalogue.catalogue_answer`):
+    (:func:`netsynth.synthesis.auto_catalogue.catalogue_answer` for biquadratics,
+    :func:`~netsynth.synthesis.auto_catalogue.bicubic_answer` for bicubics):
     where it holds a realisation of ``z`` that is the answer, and no method runs. Otherwise:
     order: the constructions (``search=False``), then the searches' quick variants, then the
     deferred slow searches that could still win (best possible result first). Returns the
@@ -334,6 +335,9 @@ def _auto(
     fast = catalogue_answer(z, pool)
     if fast is not None:
         return fast
+    cubic, note = bicubic_answer(z, pool)  # an exact bicubic: every network of <= 5 elements
+    if cubic is not None:
+        return cubic
     found: list[tuple[tuple[int, int, int], str, Realisation]] = []
     failures: dict[str, str] = {}  # method -> why it gave no network (last word kept)
     deferred: list[tuple[str, tuple[int, int, int]]] = []
@@ -444,6 +448,7 @@ def _auto(
         raise NotRealisableError("no method realises the target: " + because)
     found.sort(key=lambda item: (item[0], rank[item[1]]))  # ties: the registry's order
     _, chosen, real = found[0]
+    real = with_note(real, note)  # a bicubic: what the catalogue decided, before the method
     candidates = tuple((n, k[1], k[2], transformer_count(r.network)) for k, n, r in found)
     rejected = tuple((n, failures[n]) for n in pool if n in failures)
     return chosen, real, candidates, rejected, tuple(cut)
