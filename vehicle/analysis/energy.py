@@ -312,9 +312,9 @@ def power_cross(
 
 def _force_from_accelerations(model: VehicleModel, ss: StateSpaceBatch) -> np.ndarray | None:
     """Weights ``(axles, outputs)`` of the struts' forces ``F = -(T_b^T)^-1 M_b q_b''`` over
-    the output rows, or ``None`` when the layout does not give them (body coordinates not
-    among the acceleration outputs, tyres on a body coordinate, or as many struts as body
-    coordinates not the case).
+    the output rows, or ``None`` when the layout does not give them (a body coordinate's
+    acceleration not among the outputs, or not exactly as many coordinates free of the tyres
+    as struts, with ``T_b`` invertible).
 
     In :meth:`vehicle.models.car.VehicleModel._core` every strut acts through ``T_i`` (its
     spring, damper, inerter and internal states alike) and every tyre through ``U_i``, with a

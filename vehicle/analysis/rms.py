@@ -272,8 +272,8 @@ def rms(
         Also the mean power each axle's device absorbs and each of its dampers and resistors
         dissipates (W; :mod:`vehicle.analysis.energy`), in the result's ``power``. With the modal
         method the totals come from the same modal solution as the RMS (cross-covariances of
-        rows it already holds); elements need the device's network (kept when the model was built from
-        one, or ``networks``).
+        rows it already holds); elements need the device's network (kept when the model was
+        built from one, or ``networks``).
     networks : Network or mapping axle -> Network, optional
         The device networks for per-element power (see :func:`vehicle.power`).
 
