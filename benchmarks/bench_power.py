@@ -4,8 +4,8 @@ Run ``python benchmarks/bench_power.py --json``: one JSON line with
 
 ``designs_per_s``
     ``rms(car, road, 20)`` of the same six three-element topologies as ``bench_rms`` (batched
-    per topology, coefficient evaluation and model assembly timed too): the baseline, measured
-    in this run.
+    per topology; the state-space assembly inside ``rms`` is timed, the coefficient evaluation
+    before it is not): the baseline, measured in this run.
 ``designs_per_s_with_power``
     The same with ``power=True``: the absorbed power of both axles from the same modal solution,
     as cross-covariances of rows the RMS already holds (no extra output rows:
