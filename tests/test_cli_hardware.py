@@ -62,7 +62,7 @@ def test_hardware_json() -> None:
     parts = {e["part"]: e for e in front["elements"]}
     assert set(parts) == {"winding", "load"}
     # the series winding and a resistive load carry one current: powers in the ratio of R,
-    # each variance within the modal route's rounding bound (x10 for the polarised total)
+    # each variance within the modal route's rounding bound (x10 for the total, a covariance)
     from rounding import modal_rounding_bound
 
     from netsynth import parse_network

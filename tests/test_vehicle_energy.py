@@ -25,15 +25,15 @@ DEVICES = [
     "transformer(91.38, C(0.014) + (R(14.5) | L(1.5)))",
 ]
 
-# Polarisation reads E[y v] from var(v + y/lam) - var(v - y/lam): the variances' rounding is
-# amplified by (var v + var y / lam^2) lam / (2 |E[y v]|) = 1/|corr(y, v)| for the balancing lam
-# the code picks (within a factor of a few); the devices here have |corr| > 1e-2, so 1e3 x the
-# modal bound covers it with a margin.
-POLARISATION = 1e3
+# The power is a covariance E[y v] of the modal solution, whose rounding is the modal bound times
+# sqrt(var y var v) (vehicle/analysis/variance.py): relative to |E[y v]| that is the bound over
+# |corr(y, v)|. The devices here have |corr| > 1e-2, so 1e3 x the modal bound covers it with a
+# margin.
+CORRELATION = 1e3
 
 
 def _tol(car, road: Road, speed: float) -> float:
-    return POLARISATION * modal_rounding_bound(car.shaping_state_space(road, speed).A[0])
+    return CORRELATION * modal_rounding_bound(car.shaping_state_space(road, speed).A[0])
 
 
 @pytest.mark.parametrize("device", DEVICES)
@@ -195,9 +195,9 @@ def test_doctests() -> None:
 
 
 def test_rms_with_power_shares_the_modal_solution() -> None:
-    """rms(..., power=True) appends the power rows to the RMS call: the same numbers as
-    power() alone (a separate eigen-decomposition of the same matrix: equal to rounding) and
-    the same RMS as without power (the appended rows do not touch the others)."""
+    """rms(..., power=True) reads the power from rows the RMS call already holds: the same
+    numbers as power() alone (a separate eigen-decomposition of the same matrix: equal to
+    rounding) and the same RMS as without power (the cross terms do not touch the variances)."""
     from vehicle import rms
 
     front = parse_network("inerter(80) + (spring(8000) | damper(1500))")
