@@ -151,7 +151,7 @@ def target_orders(z: Immittance) -> tuple[int, int]:
 
 @functools.cache
 def _rings(n: int) -> tuple[Any, Any]:
-    """``QQ[x0..x{n-1}, s]`` for the shapes' impedances and ``QQ[x0..x{n-1}, t]`` (graded
+    """``QQ[x0..x{n-1}, s]`` for the shapes' impedances and ``QQ[t, x0..x{n-1}]`` (graded
     reverse lexicographic) for their coefficient equations: sparse polynomials, about twenty
     times faster than sympy expressions for what :func:`_excluded` does."""
     from sympy import QQ
@@ -159,7 +159,7 @@ def _rings(n: int) -> tuple[Any, Any]:
     from sympy.polys.rings import ring
 
     names = [f"x{i}" for i in range(n)]
-    return ring([*names, "s"], QQ)[0], ring([*names, "t"], QQ, grevlex)[0]
+    return ring([*names, "s"], QQ)[0], ring(["t", *names], QQ, grevlex)[0]
 
 
 @functools.cache
@@ -181,7 +181,7 @@ def _ring_pq(shape: Any) -> tuple[tuple[Any, ...], tuple[Any, ...]]:
     def split(poly: Any) -> tuple[Any, ...]:
         out: dict[int, Any] = {}
         for monom, coeff in poly.terms():
-            term = eq.from_dict({(*monom[:n], 0): coeff})
+            term = eq.from_dict({(0, *monom[:n]): coeff})
             out[monom[n]] = out.get(monom[n], eq.zero) + term
         low = min(out)
         return tuple(out.get(k, eq.zero) for k in range(low, max(out) + 1))
@@ -207,7 +207,7 @@ def _positive_part(e: Any, n: int) -> Any:
     :mod:`netsynth.synthesis._exact_fit`, on ring elements."""
     if e.is_ground:
         return None
-    lows = [min(m[i] for m in e.monoms()) for i in range(n + 1)]
+    lows = [min(m[i] for m in e.monoms()) for i in range(n + 1)]  # t never occurs
     if any(lows):
         e = e.quo_term((tuple(lows), e.ring.domain.one))
     if _one_sign(e):
@@ -239,8 +239,7 @@ def _excluded(shape: Any, num: list[Any], den: list[Any]) -> str | None:
     n = len(cat.leaf_kinds(shape))
     pc, qc = _ring_pq(shape)
     eq = _rings(n)[1]
-    xs = list(eq.gens[:n])
-    t = eq.gens[n]
+    t, *xs = eq.gens
     nc = [eq.ground_new(c) for c in reversed(num)]  # lowest power first
     dc = [eq.ground_new(c) for c in reversed(den)]
     size = max(len(pc) + len(dc), len(qc) + len(nc)) - 1
