@@ -79,6 +79,7 @@ from typing import Any
 import sympy
 
 from ...rational import Immittance
+from .. import _budget
 from .. import _sp_catalogue as cat
 
 __all__ = ["BicubicCandidate", "BicubicDecision", "candidates", "decide_bicubic", "target_orders"]
@@ -363,6 +364,7 @@ def decide_bicubic(
     for rank, group in itertools.groupby(kept, key=lambda k: k.rank[:2]):
         for k in group:
             fitted += 1
+            _budget.check("the bicubic catalogue (a shape of at most five elements)")
             if _excluded(k.shape, num, den) is not None:
                 continue  # proved: no positive values realise z
             fit = cat.fit_shape(k.shape, num, den)
