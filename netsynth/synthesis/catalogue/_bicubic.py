@@ -24,8 +24,10 @@ are 453 (:func:`candidates`): 4 of three elements, 48 of four, 401 of five (348
 series-parallel shapes and 53 bridge classes); Wang & Chen (2021) list the 22 series-parallel and 11
 non-series-parallel configurations that cover the realisability conditions of the
 five-element networks for bicubics with no pole or zero on the imaginary axis or at infinity;
-the exhaustive list here contains them together with their duals, frequency inverses and
-the networks of one kind-class they cover.
+the list here is every network of at most five elements, so it holds theirs (and the
+four-element and special-case networks) without relying on their conditions. No reduction by
+duality (``Z -> 1/Z``) or frequency inversion (``s -> 1/s``) is made: each shape is fitted to
+this one target, so a transformed target would cost the same fits.
 
 The filter
 ----------
@@ -378,7 +380,7 @@ def decide_bicubic(
                 )
                 summary = (
                     f"bicubic catalogue: {text} ({rank[0]} elements, {rank[1]} reactive) realises "
-                    f"Z = {z} exactly; {fitted} shape(s) of at most five elements fitted, "
+                    f"Z = {z} exactly; {fitted} shape(s) of at most five elements decided, "
                     f"{excluded} excluded by Z's behaviour at s = 0 and s = inf; {claim}"
                 )
                 return BicubicDecision(
@@ -399,6 +401,6 @@ def decide_bicubic(
             else " (not proved: " + ", ".join(undecided) + " left undecided; "
         )
         + f"{fitted} shape(s) of structural degree 3 or more with Z's behaviour at s = 0 and "
-        f"s = inf fitted exactly, {excluded} others excluded by it)"
+        f"s = inf decided exactly, {excluded} others excluded by it)"
     )
     return BicubicDecision(None, None, decided, fitted, excluded, tuple(undecided), summary)
