@@ -243,3 +243,16 @@ def test_decision_agrees_with_brute_force_fits():
 def test_not_a_bicubic_or_not_exact_is_left_alone():
     assert decide_bicubic(Immittance([1, 2, 3], [1, 1, 1])) is None
     assert decide_bicubic(Immittance([1.5, 2, 3, 1], [1, 1, 1, 1])) is None
+
+
+def test_auto_without_bridges_claims_series_parallel_networks_only():
+    """With ``bridge`` out of ``auto``'s pool the bridges are not fitted, and the steps say that
+    no *series-parallel* network of at most five elements realises the bridge's impedance."""
+    z = bridge_network(("C", "R", "L", "R", "C"), (R(1), R(2), R(3), R(1, 2), R(2))).impedance()
+    d = decide_bicubic(z, bridges=False)
+    assert d is not None and d.candidate is None and d.decided
+    res = synthesize(z, domain="electrical", methods=["series-parallel", "partial-fraction"])
+    assert res.verification.passed and res.method == "partial-fraction"
+    assert res.network.element_count >= 6
+    assert res.steps[0] == d.summary
+    assert "no series-parallel R, L, C network of at most five elements" in d.summary
