@@ -275,6 +275,9 @@ def main() -> None:
             "old_s": _stats([r["old_s"] for r in olds]),
             "old_elements": sorted({r["old_elements"] for r in olds}),
             "old_cut_by_budget": sum(r["old_cut"] for r in olds),
+            "fewer_elements_than_old": sum(
+                r["auto_elements"] < r["old_elements"] for r in olds if not r["auto_cut"]
+            ),
             "fewer_or_same_elements_than_old": all(
                 r["auto_elements"] <= r["old_elements"] or r["old_cut"] for r in olds
             ),
