@@ -435,21 +435,39 @@ def test_unique_rows_is_numpy_unique_by_rows() -> None:
     assert unique_rows(np.zeros((0, 3)))[0].shape == (0, 3)
 
 
+def _unique_with_axis(source: str) -> list[int]:
+    """Lines of the calls ``np.unique(..., axis=...)`` / ``numpy.unique(..., axis=...)`` in
+    ``source`` (read from its syntax tree, so an ``axis=`` of another call inside the arguments
+    does not count)."""
+    import ast
+
+    return [
+        node.lineno
+        for node in ast.walk(ast.parse(source))
+        if isinstance(node, ast.Call)
+        and isinstance(node.func, ast.Attribute)
+        and node.func.attr == "unique"
+        and isinstance(node.func.value, ast.Name)
+        and node.func.value.id in ("np", "numpy")
+        and any(k.arg == "axis" for k in node.keywords)
+    ]
+
+
 def test_no_row_unique_through_structured_dtypes() -> None:
     """numpy.unique(..., axis=...) compares rows as a structured dtype and turns any exception
     in that comparison, KeyboardInterrupt included, into TypeError; the package uses
     unique_rows instead."""
-    import re
     from pathlib import Path
 
+    assert _unique_with_axis("a = np.unique(\n  Y, axis=0)\nb = np.unique(np.any(M, axis=0))") == [
+        1
+    ]
     root = Path(__file__).resolve().parents[1]
-    pattern = re.compile(r"np\.unique\([^)]*axis\s*=")
     found = [
-        f"{path.relative_to(root)}:{i}"
+        f"{path.relative_to(root)}:{line}"
         for package in ("netsynth", "vehicle", "cli")
         for path in sorted((root / package).rglob("*.py"))
-        for i, line in enumerate(path.read_text().splitlines(), 1)
-        if pattern.search(line)
+        for line in _unique_with_axis(path.read_text())
     ]
     assert not found, found
 
