@@ -190,7 +190,10 @@ def test_no_bridge_is_proved_for_an_exact_target() -> None:
 @pytest.mark.slow
 def test_proof_agrees_with_an_independent_numerical_search() -> None:
     """No class fits (s^2 + 2 s + 1)/(s^2 + 2 s + 9) in a multi-start search written here: scipy's
-    least squares on the coefficient ratios of the bridge formula, evaluated with numpy."""
+    least squares (MINPACK's Levenberg-Marquardt) on the relative error of the bridge formula at
+    three frequencies, evaluated with numpy. Where a trial point makes the bridge formula's
+    denominator vanish (an arm pair at resonance), the residual is a large finite number: such a
+    point is no fit, and MINPACK needs finite values."""
     from scipy.optimize import least_squares
 
     rng = np.random.default_rng(5)
@@ -208,11 +211,14 @@ def test_proof_agrees_with_an_independent_numerical_search() -> None:
                 num = z1 * z2 * (z3 + z4) + z3 * z4 * (z1 + z2) + z5 * (z1 + z3) * (z2 + z4)
                 den = (z1 + z2) * (z3 + z4) + z5 * (z1 + z2 + z3 + z4)
                 want = (w**2 + 2 * w + 1) / (w**2 + 2 * w + 9)
-                rel = num / den / want - 1.0
-                return np.concatenate([rel.real, rel.imag])
+                with np.errstate(divide="ignore", invalid="ignore"):
+                    rel = num / den / want - 1.0
+                out = np.concatenate([rel.real, rel.imag])
+                return np.where(np.isfinite(out), out, 1e6)
 
             best = min(
-                np.max(np.abs(least_squares(coeffs, rng.normal(0, 1.5, 5)).fun)) for _ in range(12)
+                np.max(np.abs(least_squares(coeffs, rng.normal(0, 1.5, 5), method="lm").fun))
+                for _ in range(12)
             )
             assert best > 1e-6, (kinds, best)
 
