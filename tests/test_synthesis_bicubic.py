@@ -256,3 +256,36 @@ def test_auto_without_bridges_claims_series_parallel_networks_only():
     assert res.network.element_count >= 6
     assert res.steps[0] == d.summary
     assert "no series-parallel R, L, C network of at most five elements" in d.summary
+
+
+def test_the_series_parallel_and_bridge_methods_take_bicubics_too():
+    """``method="series-parallel"`` and ``method="bridge"`` on an exact bicubic answer from the
+    same decision, restricted to their class: a five-element series-parallel network is found by
+    the series-parallel method and refused (with the proof) by the bridge method, and a
+    five-element bridge the other way round; the CLI exits 5 (not realisable) on a refusal."""
+    import json
+
+    from typer.testing import CliRunner
+
+    from cli.main import app
+    from netsynth.errors import NotRealisableError
+    from netsynth.notation import parse_network
+
+    sp = parse_network("(R(1) | C(1)) + (L(1) | (R(2) + C(2)))").impedance()
+    br = bridge_network(("C", "L", "R", "R", "C"), [R(3, 2), 2, R(1, 3), 5, 1]).impedance()
+    got = synthesize(sp, method="series-parallel", domain="electrical")
+    assert got.network.is_series_parallel and got.network.element_count == 5
+    assert got.network.impedance() == sp
+    got = synthesize(br, method="bridge", domain="electrical")
+    assert not got.network.is_series_parallel and got.network.element_count == 5
+    assert got.network.impedance() == br
+    with pytest.raises(NotRealisableError, match="no bridge R, L, C network of at most five"):
+        synthesize(sp, method="bridge", domain="electrical")
+    with pytest.raises(NotRealisableError, match="no series-parallel R, L, C network of at most"):
+        synthesize(br, method="series-parallel", domain="electrical")
+    runner = CliRunner()
+    res = runner.invoke(app, ["synth", str(br), "--method", "series-parallel", "--json"])
+    assert res.exit_code == 5, res.output
+    res = runner.invoke(app, ["synth", str(br), "--method", "bridge", "--json"])
+    assert res.exit_code == 0, res.output
+    assert json.loads(res.stdout)["element_count"] == 5

@@ -125,8 +125,11 @@ def test_random_round_trip() -> None:
 
 def test_bad_input() -> None:
     rc3 = Immittance([1, 12, 44, 48], [1, 9, 23, 15])  # (s+2)(s+4)(s+6)/((s+1)(s+3)(s+5))
-    with pytest.raises(NotRealisableError, match="biquadratic .* has degree 3"):
+    # an exact bicubic is decided over the five-element bridges (none realises this RC one)
+    with pytest.raises(NotRealisableError, match="no bridge R, L, C network of at most five"):
         bridge(rc3)
+    with pytest.raises(NotRealisableError, match="biquadratic .* has degree 3"):
+        bridge(Immittance([1.0, 12.0, 44.0, 48.0], [1.0, 9.0, 23.0, 15.0]))  # floats: refused
     with pytest.raises(NotRealisableError, match="degree 1"):
         bridge(Immittance([3, 5], [1, 1]))
     # a minimum function no bridge was found for: test_no_bridge_is_proved_for_an_exact_target

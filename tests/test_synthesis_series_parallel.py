@@ -794,8 +794,13 @@ def _recanonical(t: Any) -> Any:
 
 # --- bad input ------------------------------------------------------------------------------------
 def test_degree_three_target_is_refused() -> None:
-    with pytest.raises(NotRealisableError, match="degree 3"):
+    """An exact RC bicubic needs more than five elements (Foster's seven): the bicubic decision
+    proves it and the method refuses; a float bicubic is refused outright."""
+    with pytest.raises(NotRealisableError, match="no series-parallel R, L, C network of at most"):
         synthesize(Immittance.parse("(s + 1)*(s + 3)*(s + 5)/((s + 2)*(s + 4)*(s + 6))"),
+                   method="series-parallel", domain="electrical")  # fmt: skip
+    with pytest.raises(NotRealisableError, match="handles biquadratic .* degree 3"):
+        synthesize(Immittance([1.0, 9.0, 23.0, 15.0], [1.0, 12.0, 44.0, 48.0]),
                    method="series-parallel", domain="electrical")  # fmt: skip
 
 

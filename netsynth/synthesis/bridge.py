@@ -61,9 +61,10 @@ class of every tier was decided (a class whose solutions form a continuum that n
 search nor the stronger saturation resolves leaves the result unproved, and the message says
 so). For example ``(s^2 + 2 s + 1)/(s^2 + 2 s + 9)`` (a minimum function) has no five-element
 bridge realisation; the search and the proof agree with an independent multi-start search in
-the tests. For float targets "none was found" is not a proof. Non-biquadratic targets, and
-biquadratics with no bridge, raise :class:`~netsynth.errors.NotRealisableError` naming
-``bott-duffin`` as the fallback.
+the tests. For float targets "none was found" is not a proof. An exact bicubic is decided
+over every five-element bridge class by :func:`netsynth.synthesis.catalogue.decide_bicubic`.
+Other targets, and biquadratics and bicubics with no bridge, raise
+:class:`~netsynth.errors.NotRealisableError` naming ``bott-duffin`` as the fallback.
 
 Six elements (a bridge with one more element)
 ---------------------------------------------
@@ -432,7 +433,8 @@ def bridge(z: Immittance) -> Realisation:
     Parameters
     ----------
     z : Immittance
-        Electrical impedance ``V/I`` (ohm), positive-real, McMillan degree 2, numeric.
+        Electrical impedance ``V/I`` (ohm), positive-real, McMillan degree 2, numeric; or an
+        exact bicubic (degree 3, rational coefficients), decided over the five-element bridges.
 
     Returns
     -------
@@ -444,7 +446,8 @@ def bridge(z: Immittance) -> Realisation:
     Raises
     ------
     NotRealisableError
-        When ``z`` is not biquadratic or no such network was found (use ``bott-duffin``).
+        When ``z`` is neither a biquadratic nor an exact bicubic, or no such network was found
+        (use ``bott-duffin``).
     NotPositiveRealError, InvalidValueError
         For a target that is not positive-real or has free parameters.
 
@@ -502,6 +505,8 @@ def _catalogue_realisation(hit: Any, z: Immittance, steps: list[str]) -> Realisa
 
 def _bridge(z: Immittance, six: bool) -> Realisation:
     given = as_immittance(z, what="z")
+    if given.is_exact and not given.free_symbols and not given.is_zero and given.degree == 3:
+        return _bicubic_bridge(given)
     if not given.free_symbols and (given.is_zero or given.degree != 2):
         z = given  # refused before the positive-real test, which is slow at high degree
     else:
@@ -835,6 +840,30 @@ def _unscale(
         f = _factor(k, w0, z0)
         out.append(v * sympy.Rational(f.numerator, f.denominator) if exact else float(v) * float(f))
     return bridge_network(kinds, out)
+
+
+def _bicubic_bridge(given: Immittance) -> Realisation:
+    """An exact bicubic: the five-element Wheatstone bridge with the fewest reactive elements
+    that realises it (:func:`netsynth.synthesis.catalogue.decide_bicubic` over the bridge
+    classes, each decided exactly), or the proof that none does."""
+    from .catalogue import decide_bicubic
+
+    z, _ = checked_impedance(given)
+    decision = decide_bicubic(z, series_parallel=False, bridges=True)
+    if decision is None or decision.candidate is None:
+        raise NotRealisableError(
+            (decision.summary if decision is not None else f"Z = {z} is not an exact bicubic")
+            + "; the bridge method goes beyond five-element bridges for biquadratics only. Use "
+            "'bott-duffin' (transformerless, any degree) or 'partial-fraction'"
+        )
+    network = decision.network()
+    _check(network, z)
+    steps = (
+        f"target impedance Z(s) = {z} (electrical, ohm), McMillan degree 3",
+        decision.summary,
+        f"network: {network}",
+    )
+    return Realisation(network, steps)
 
 
 def _check(network: Network, z: Immittance) -> None:

@@ -328,6 +328,17 @@ class BicubicDecision:
         return cat.build(self.candidate.shape, self.values)
 
 
+@functools.lru_cache(maxsize=2048)
+def _fit(shape: Any, num: tuple[Any, ...], den: tuple[Any, ...]) -> Any:
+    """One shape's decision for ``num/den``: None when :func:`_excluded` proves it cannot fit,
+    else :func:`~netsynth.synthesis._sp_catalogue.fit_shape`'s result. Remembered, so that
+    ``auto``, then the series-parallel and bridge methods it runs on the same target, fit no
+    shape twice (each decision is a function of the shape and the exact coefficients)."""
+    if _excluded(shape, list(num), list(den)) is not None:
+        return None
+    return cat.fit_shape(shape, list(num), list(den))
+
+
 def decide_bicubic(
     z: Immittance, *, series_parallel: bool = True, bridges: bool = True
 ) -> BicubicDecision | None:
@@ -367,9 +378,9 @@ def decide_bicubic(
         for k in group:
             fitted += 1
             _budget.check("the bicubic catalogue (a shape of at most five elements)")
-            if _excluded(k.shape, num, den) is not None:
+            fit = _fit(k.shape, tuple(num), tuple(den))
+            if fit is None:
                 continue  # proved: no positive values realise z
-            fit = cat.fit_shape(k.shape, num, den)
             if fit.values is not None:
                 decided = not undecided
                 text = cat.shape_text(k.shape)

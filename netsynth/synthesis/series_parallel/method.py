@@ -47,7 +47,9 @@ def series_parallel(
     z : Immittance
         Electrical impedance ``V/I`` in ohm (for a mechanical target, the force-current analogue
         of the mechanical admittance inverse, as :func:`synthesize` passes it), positive-real,
-        McMillan degree at most 2, numeric coefficients.
+        McMillan degree at most 2, numeric coefficients; or an exact bicubic (degree 3, rational
+        coefficients), for which every series-parallel shape of at most five elements is decided
+        (:func:`netsynth.synthesis.catalogue.decide_bicubic`).
     irrational : {"float", "exact"}
         How element values that are not rational are returned: floats (default), or exact sympy
         square roots (slow to verify; roots of cubics stay floats).
@@ -67,7 +69,8 @@ def series_parallel(
     NotPositiveRealError
         When ``z`` is not positive-real.
     NotRealisableError
-        When ``z`` has degree above 2 or is zero (a short circuit). Every biquadratic gets a
+        When ``z`` has degree above 2 (an exact bicubic: when no series-parallel network of at
+        most five elements realises it) or is zero (a short circuit). Every biquadratic gets a
         network: where no family covers it, the Bott-Duffin one (see the module notes).
     InvalidValueError
         For free parameters or an unknown ``irrational`` policy.
@@ -85,6 +88,8 @@ def series_parallel(
             f"irrational must be one of {', '.join(_POLICIES)}, got {irrational!r}"
         )
     given = as_immittance(z, what="z")
+    if given.is_exact and not given.free_symbols and not given.is_zero and given.degree == 3:
+        return _bicubic(given)
     if not given.free_symbols and not given.is_zero and given.degree > 2:
         raise NotRealisableError(  # before the positive-real test, which is slow at high degree
             f"the series-parallel method handles biquadratic (degree <= 2) targets; Z = {given} "
@@ -166,6 +171,32 @@ def _bott_duffin_result(z: Immittance, fewest: str, steps: list[str]) -> Realisa
 
 def _is_exact_value(v: Any) -> bool:
     return not isinstance(v, float)
+
+
+def _bicubic(given: Immittance) -> Realisation:
+    """An exact bicubic: the fewest-element series-parallel network of at most five elements
+    (:func:`netsynth.synthesis.catalogue.decide_bicubic`, every such shape decided exactly), or
+    the proof that none exists."""
+    from ..catalogue import decide_bicubic
+
+    z, _ = checked_impedance(given)
+    decision = decide_bicubic(z, series_parallel=True, bridges=False)
+    if decision is None or decision.candidate is None:
+        raise NotRealisableError(
+            (decision.summary if decision is not None else f"Z = {z} is not an exact bicubic")
+            + "; beyond five elements the series-parallel method handles biquadratics only. Use "
+            "'bott-duffin' or 'bott-duffin-simplified' (transformerless, any degree), "
+            "'partial-fraction', or 'brune' (with transformers)"
+        )
+    network = decision.network()
+    _verify(network, z)
+    steps = (
+        f"target impedance Z(s) = {z} (electrical, ohm), McMillan degree 3",
+        decision.summary,
+        f"network: {network}",
+        "verified: the network's impedance equals Z exactly",
+    )
+    return Realisation(network, steps)
 
 
 def _verify(network: Network, z: Immittance) -> None:
