@@ -66,3 +66,32 @@ def test_worker_count_from_the_environment(monkeypatch: pytest.MonkeyPatch) -> N
             worker_count()
     monkeypatch.delenv("NETSYNTH_WORKERS")
     assert worker_count() == len(os.sched_getaffinity(0))
+
+
+def test_a_ctrl_c_while_the_pool_is_made_leaves_no_worker(monkeypatch: pytest.MonkeyPatch) -> None:
+    """A Ctrl-C that arrives while the pool is being made (here: sent to this process right
+    after the pool's constructor has forked its workers, before ordered_map holds the pool) is
+    only noted while the pool is made and raised once the pool can be terminated: the
+    KeyboardInterrupt reaches the caller, no worker is left running, and Python's own handler
+    is back. Before, the KeyboardInterrupt escaped from the constructor's frame and the forked
+    workers ran on (a ``vehicle study`` Ctrl-C under load once exited by the signal, -2)."""
+    import multiprocessing
+    import signal
+
+    from netsynth.synthesis import _parallel
+
+    if not _parallel._can_fork():
+        pytest.skip("no fork here: the map runs serially")
+    ctx = multiprocessing.get_context("fork")
+    real = ctx.Pool
+
+    def pool_then_ctrl_c(*args: object, **kwargs: object) -> object:
+        pool = real(*args, **kwargs)
+        os.kill(os.getpid(), signal.SIGINT)
+        return pool
+
+    monkeypatch.setattr(ctx, "Pool", pool_then_ctrl_c)
+    with pytest.raises(KeyboardInterrupt):
+        list(ordered_map(math.factorial, list(range(50)), workers=2))
+    assert multiprocessing.active_children() == []
+    assert signal.getsignal(signal.SIGINT) is signal.default_int_handler

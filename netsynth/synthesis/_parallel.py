@@ -29,11 +29,12 @@ within that time.
 from __future__ import annotations
 
 import multiprocessing
+import multiprocessing.pool
 import os
 import signal
 import threading
 from collections.abc import Callable, Generator, Sequence
-from typing import TypeVar
+from typing import Any, TypeVar
 
 from ..errors import InvalidValueError
 from . import _budget
@@ -73,6 +74,41 @@ def _ignore_sigint() -> None:  # pragma: no cover - runs in the workers
     signal.signal(signal.SIGINT, signal.SIG_IGN)
 
 
+def _new_pool(n: int) -> tuple[multiprocessing.pool.Pool, Any, list[int]]:
+    """A fork pool of ``n`` workers, made while a Ctrl-C is only noted; returns the pool, the
+    ``SIGINT`` handler to put back and the signals noted. The caller puts the handler back
+    inside the ``try`` that terminates the pool and raises a noted Ctrl-C there
+    (:func:`_restore`).
+
+    A Ctrl-C during ``Pool()`` would otherwise raise :class:`KeyboardInterrupt` half-way through
+    its construction, before the caller holds the pool to terminate it (its workers forked, its
+    handler threads not all started), and the workers would run on. Python runs its signal
+    handlers in the main thread whichever thread the system delivers the signal to (numpy's
+    BLAS threads included), so a handler that only notes the signal covers every thread; the
+    workers inherit it by the fork until their initialiser ignores the signal.
+    """
+    noted: list[int] = []
+
+    def note(signum: int, frame: Any) -> None:
+        noted.append(signum)
+
+    previous = signal.signal(signal.SIGINT, note)
+    try:
+        pool = multiprocessing.get_context("fork").Pool(n, initializer=_ignore_sigint)
+    except BaseException:
+        signal.signal(signal.SIGINT, previous)
+        raise
+    return pool, previous, noted
+
+
+def _restore(previous: Any, noted: list[int]) -> None:
+    """Put the ``SIGINT`` handler back, then deliver a Ctrl-C noted meanwhile to it (Python's
+    default raises :class:`KeyboardInterrupt` here)."""
+    signal.signal(signal.SIGINT, previous)
+    if noted:
+        signal.raise_signal(signal.SIGINT)
+
+
 def ordered_map(
     fn: Callable[[T], R],
     items: Sequence[T],
@@ -96,9 +132,10 @@ def ordered_map(
             yield fn(item)
         return
     _budget.check(where)
-    pool = multiprocessing.get_context("fork").Pool(n, initializer=_ignore_sigint)
+    pool, previous, noted = _new_pool(n)
     finished = False
     try:
+        _restore(previous, noted)  # a Ctrl-C while the pool was made arrives here
         results = pool.imap(fn, items, chunksize=1)
         for _ in range(len(items)):
             while True:
