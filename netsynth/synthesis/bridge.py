@@ -846,23 +846,17 @@ def _bicubic_bridge(given: Immittance) -> Realisation:
     """An exact bicubic: the five-element Wheatstone bridge with the fewest reactive elements
     that realises it (:func:`netsynth.synthesis.catalogue.decide_bicubic` over the bridge
     classes, each decided exactly), or the proof that none does."""
-    from .catalogue import decide_bicubic
+    from .catalogue._bicubic import realise_bicubic
 
     z, _ = checked_impedance(given)
-    decision = decide_bicubic(z, series_parallel=False, bridges=True)
-    if decision is None or decision.candidate is None:
-        raise NotRealisableError(
-            (decision.summary if decision is not None else f"Z = {z} is not an exact bicubic")
-            + "; the bridge method goes beyond five-element bridges for biquadratics only. Use "
-            "'bott-duffin' (transformerless, any degree) or 'partial-fraction'"
-        )
-    network = decision.network()
-    _check(network, z)
-    steps = (
-        f"target impedance Z(s) = {z} (electrical, ohm), McMillan degree 3",
-        decision.summary,
-        f"network: {network}",
+    network, steps = realise_bicubic(
+        z,
+        series_parallel=False,
+        bridges=True,
+        advice="the bridge method goes beyond five-element bridges for biquadratics only. Use "
+        "'bott-duffin' (transformerless, any degree) or 'partial-fraction'",
     )
+    _check(network, z)
     return Realisation(network, steps)
 
 

@@ -80,11 +80,19 @@ from typing import Any
 
 import sympy
 
+from ...errors import NotRealisableError
 from ...rational import Immittance
 from .. import _budget
 from .. import _sp_catalogue as cat
 
-__all__ = ["BicubicCandidate", "BicubicDecision", "candidates", "decide_bicubic", "target_orders"]
+__all__ = [
+    "BicubicCandidate",
+    "BicubicDecision",
+    "candidates",
+    "decide_bicubic",
+    "realise_bicubic",
+    "target_orders",
+]
 
 
 @dataclass(frozen=True)
@@ -415,3 +423,28 @@ def decide_bicubic(
         f"s = inf decided exactly, {excluded} others excluded by it)"
     )
     return BicubicDecision(None, None, decided, fitted, excluded, tuple(undecided), summary)
+
+
+def realise_bicubic(
+    z: Immittance, *, series_parallel: bool, bridges: bool, advice: str
+) -> tuple[Any, tuple[str, ...]]:
+    """For a method of one network class: the network :func:`decide_bicubic` finds for the exact
+    bicubic ``z`` among that class, and the steps that say so; the caller verifies it.
+
+    Raises
+    ------
+    NotRealisableError
+        When no network of the class with at most five elements realises ``z`` (the decision's
+        summary, then ``advice``: which methods to use instead).
+    """
+    decision = decide_bicubic(z, series_parallel=series_parallel, bridges=bridges)
+    if decision is None or decision.candidate is None:
+        why = decision.summary if decision is not None else f"Z = {z} is not an exact bicubic"
+        raise NotRealisableError(f"{why}; {advice}")
+    network = decision.network()
+    steps = (
+        f"target impedance Z(s) = {z} (electrical, ohm), McMillan degree 3",
+        decision.summary,
+        f"network: {network}",
+    )
+    return network, steps

@@ -177,26 +177,19 @@ def _bicubic(given: Immittance) -> Realisation:
     """An exact bicubic: the fewest-element series-parallel network of at most five elements
     (:func:`netsynth.synthesis.catalogue.decide_bicubic`, every such shape decided exactly), or
     the proof that none exists."""
-    from ..catalogue import decide_bicubic
+    from ..catalogue._bicubic import realise_bicubic
 
     z, _ = checked_impedance(given)
-    decision = decide_bicubic(z, series_parallel=True, bridges=False)
-    if decision is None or decision.candidate is None:
-        raise NotRealisableError(
-            (decision.summary if decision is not None else f"Z = {z} is not an exact bicubic")
-            + "; beyond five elements the series-parallel method handles biquadratics only. Use "
-            "'bott-duffin' or 'bott-duffin-simplified' (transformerless, any degree), "
-            "'partial-fraction', or 'brune' (with transformers)"
-        )
-    network = decision.network()
-    _verify(network, z)
-    steps = (
-        f"target impedance Z(s) = {z} (electrical, ohm), McMillan degree 3",
-        decision.summary,
-        f"network: {network}",
-        "verified: the network's impedance equals Z exactly",
+    network, steps = realise_bicubic(
+        z,
+        series_parallel=True,
+        bridges=False,
+        advice="beyond five elements the series-parallel method handles biquadratics only. Use "
+        "'bott-duffin' or 'bott-duffin-simplified' (transformerless, any degree), "
+        "'partial-fraction', or 'brune' (with transformers)",
     )
-    return Realisation(network, steps)
+    _verify(network, z)
+    return Realisation(network, (*steps, "verified: the network's impedance equals Z exactly"))
 
 
 def _verify(network: Network, z: Immittance) -> None:
