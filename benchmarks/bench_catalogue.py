@@ -31,8 +31,8 @@ bicubics (coefficients 1..9), in turn. Per class (``bicubic, <= 5 elements, gene
 and non-zero at 0 and inf with no pole or zero on the imaginary axis; ``bicubic, <= 5
 elements, special``: the rest; ``bicubic, >= 6``: no network of at most five elements, proved),
 ``decide_s`` (:func:`~netsynth.synthesis.catalogue._bicubic.decide_bicubic` alone), ``auto_s``
-and ``old_s`` (today's auto without the bicubic decision, ``core.bicubic_answer`` replaced by
-one that declines, on the first ``--bicubic-old`` targets, default all, run after the new one so
+and ``old_s`` (auto without the bicubic decision: ``_bicubic.decide_bicubic``, which ``auto``,
+the series-parallel and the bridge method all call, replaced by one that declines, on the first ``--bicubic-old`` targets, default all, run after the new one so
 that sympy's caches favour the baseline), with the same budget.
 """
 
@@ -140,15 +140,15 @@ def _special(z: Any) -> bool:
 
 
 def _bicubic_rows(count: int, old: int, budget: float, seed: int) -> list[dict[str, Any]]:
-    import netsynth.synthesis.core as core
     from netsynth.synthesis import synthesize
-    from netsynth.synthesis.catalogue._bicubic import decide_bicubic
+    from netsynth.synthesis.catalogue import _bicubic as bicubic
 
     rows = []
     for i, z in enumerate(_bicubic_targets(count, seed)):
         t0 = time.perf_counter()
-        decision = decide_bicubic(z)
+        decision = bicubic.decide_bicubic(z)
         t_decide = time.perf_counter() - t0
+        bicubic._fit.cache_clear()  # auto decides afresh, not from the fits remembered just now
         t0 = time.perf_counter()
         res = synthesize(z, domain="electrical", budget=budget)
         t_auto = time.perf_counter() - t0
@@ -163,19 +163,29 @@ def _bicubic_rows(count: int, old: int, budget: float, seed: int) -> list[dict[s
             "auto_elements": res.element_count,
             "auto_cut": res.budget_exhausted,
         }
-        if i < old:
-            saved = core.bicubic_answer
-            core.bicubic_answer = lambda *a, **k: (None, None)  # type: ignore[assignment]
-            try:
-                t0 = time.perf_counter()
-                before = synthesize(z, domain="electrical", budget=budget)
-                row["old_s"] = time.perf_counter() - t0
-                row["old_elements"] = before.element_count
-                row["old_cut"] = before.budget_exhausted
-            finally:
-                core.bicubic_answer = saved  # type: ignore[assignment]
+        if i < old:  # the bicubic decision off everywhere (auto, series-parallel, bridge)
+            row.update(_old_auto(z, budget, bicubic, "decide_bicubic", lambda *a, **k: None))
         rows.append(row)
     return rows
+
+
+def _old_auto(z: Any, budget: float, module: Any, name: str, off: Any) -> dict[str, Any]:
+    """``auto`` on ``z`` with ``module.name`` replaced by ``off`` (today's methods without the
+    catalogue), timed: ``old_s``, ``old_elements`` and ``old_cut``."""
+    from netsynth.synthesis import synthesize
+
+    saved = getattr(module, name)
+    setattr(module, name, off)
+    try:
+        t0 = time.perf_counter()
+        before = synthesize(z, domain="electrical", budget=budget)
+        return {
+            "old_s": time.perf_counter() - t0,
+            "old_elements": before.element_count,
+            "old_cut": before.budget_exhausted,
+        }
+    finally:
+        setattr(module, name, saved)
 
 
 def _stats(xs: list[float]) -> dict[str, float]:
@@ -231,16 +241,7 @@ def main() -> None:
             "auto_cut": res.budget_exhausted,
         }
         if i < args.old:
-            saved = pkg.decide_impedance
-            pkg.decide_impedance = lambda *a, **k: None  # type: ignore[assignment]
-            try:
-                t0 = time.perf_counter()
-                old = synthesize(z, domain="electrical", budget=args.budget)
-                row["old_s"] = time.perf_counter() - t0
-                row["old_elements"] = old.element_count
-                row["old_cut"] = old.budget_exhausted
-            finally:
-                pkg.decide_impedance = saved  # type: ignore[assignment]
+            row.update(_old_auto(z, args.budget, pkg, "decide_impedance", lambda *a, **k: None))
         rows.append(row)
 
     def cls(r: dict[str, Any]) -> str:
